@@ -1,0 +1,145 @@
+"""The goal levels of OrbCatch.
+
+Each level is a :class:`LevelSpec`: plain numbers, so that a YAML file under
+``conf/env/`` (or a keyword argument of ``gymnasium.make``) can change any of them and a
+user can build a level 6 without touching code.  The ladder, easiest first:
+
+1. one orb at a time, slow, no bounce;
+2. several orbs at once, faster, bouncing off the walls;
+3. good and bad orbs (two colours): catch the good, avoid the bad;
+4. a *high-level goal*: which colour is good flips during the episode, shown by a cue
+   band at the top of the frame, so the agent must read the goal from the pixels;
+5. pegs that deflect the orbs, and a wider arena (``arena_scale`` > 1).
+
+World units: the arena is ``400 * arena_scale`` wide and ``400`` high, y points up,
+time in seconds.  One agent step advances the world ``physics_substeps * substep_dt``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any, Mapping
+
+ARENA_BASE_WIDTH = 400.0
+ARENA_HEIGHT = 400.0
+
+
+@dataclass(frozen=True)
+class LevelSpec:
+    """Every parameter of one goal level (all of them can be set from config)."""
+
+    name: str = "custom"
+    arena_scale: float = 1.0  # arena width = 400 * arena_scale
+    max_orbs: int = 1  # orbs in the air at once
+    spawn_interval: int = 8  # agent steps between two spawns
+    orb_radius: float = 12.0
+    orb_speed: float = 60.0  # initial downward speed
+    orb_vx_max: float = 0.0  # initial horizontal speed drawn from U(-vx_max, vx_max)
+    gravity: float = 120.0
+    elasticity: float = 0.0  # bounciness of walls, pegs and orbs, in [0, 1]
+    bad_orb_prob: float = 0.0  # probability that a new orb has the "other" colour
+    goal_switch_interval: int = 0  # agent steps between goal-colour flips (0 = never)
+    show_goal_cue: bool = False  # draw the good colour as a band at the top of the frame
+    obstacles: tuple[tuple[float, float, float], ...] = ()  # pegs (x_frac, y_frac, radius)
+    basket_width: float = 70.0
+    basket_accel: float = 1800.0  # acceleration while LEFT/RIGHT is held
+    basket_max_speed: float = 320.0
+    basket_friction: float = 0.25  # fraction of the speed lost per step when NOOP
+    lives: int = 3  # misses of good orbs before the episode terminates
+    physics_substeps: int = 3
+    substep_dt: float = 1.0 / 60.0
+
+    @property
+    def arena_width(self) -> float:
+        return ARENA_BASE_WIDTH * self.arena_scale
+
+    def validate(self) -> "LevelSpec":
+        """Raise ``ValueError`` naming the field and its allowed values if out of range."""
+        checks: list[tuple[str, bool, str]] = [
+            ("arena_scale", self.arena_scale > 0, "> 0"),
+            ("max_orbs", self.max_orbs >= 1, "an integer >= 1"),
+            ("spawn_interval", self.spawn_interval >= 1, "an integer >= 1"),
+            ("orb_radius", 0 < self.orb_radius < ARENA_HEIGHT / 4, f"in (0, {ARENA_HEIGHT / 4:g})"),
+            ("orb_speed", self.orb_speed >= 0, ">= 0"),
+            ("orb_vx_max", self.orb_vx_max >= 0, ">= 0"),
+            ("gravity", self.gravity > 0, "> 0"),
+            ("elasticity", 0 <= self.elasticity <= 1, "in [0, 1]"),
+            ("bad_orb_prob", 0 <= self.bad_orb_prob <= 1, "in [0, 1]"),
+            ("goal_switch_interval", self.goal_switch_interval >= 0, "an integer >= 0 (0 = never)"),
+            ("basket_width", 2 * self.orb_radius < self.basket_width < self.arena_width,
+             f"between 2 * orb_radius ({2 * self.orb_radius:g}) and the arena width "
+             f"({self.arena_width:g} = 400 * arena_scale)"),
+            ("basket_accel", self.basket_accel > 0, "> 0"),
+            ("basket_max_speed", self.basket_max_speed > 0, "> 0"),
+            ("basket_friction", 0 <= self.basket_friction <= 1, "in [0, 1]"),
+            ("lives", self.lives >= 1, "an integer >= 1"),
+            ("physics_substeps", self.physics_substeps >= 1, "an integer >= 1"),
+            ("substep_dt", 0 < self.substep_dt <= 0.1, "in (0, 0.1] seconds"),
+        ]
+        for name, ok, allowed in checks:
+            if not ok:
+                raise ValueError(
+                    f"LevelSpec '{self.name}': {name} = {getattr(self, name)!r} is out of range; "
+                    f"allowed: {allowed}"
+                )
+        for i, peg in enumerate(self.obstacles):
+            if len(peg) != 3:
+                raise ValueError(f"LevelSpec '{self.name}': obstacles[{i}] = {peg!r}; "
+                                 "allowed: a triple (x_frac, y_frac, radius)")
+            x, y, r = peg
+            if not (0 <= x <= 1 and 0 <= y <= 1 and r > 0):
+                raise ValueError(f"LevelSpec '{self.name}': obstacles[{i}] = {peg!r} is out of "
+                                 "range; allowed: x_frac and y_frac in [0, 1], radius > 0")
+        return self
+
+
+LEVELS: dict[int, LevelSpec] = {
+    1: LevelSpec(name="level1"),
+    2: LevelSpec(name="level2", max_orbs=3, spawn_interval=12, orb_speed=110.0,
+                 orb_vx_max=140.0, gravity=160.0, elasticity=0.8, lives=5),
+    3: LevelSpec(name="level3", max_orbs=3, spawn_interval=12, orb_speed=110.0,
+                 orb_vx_max=140.0, gravity=160.0, elasticity=0.8, bad_orb_prob=0.4,
+                 show_goal_cue=True, lives=5),
+    4: LevelSpec(name="level4", max_orbs=3, spawn_interval=12, orb_speed=110.0,
+                 orb_vx_max=140.0, gravity=160.0, elasticity=0.8, bad_orb_prob=0.5,
+                 goal_switch_interval=150, show_goal_cue=True, lives=5),
+    5: LevelSpec(name="level5", arena_scale=1.5, max_orbs=4, spawn_interval=10,
+                 orb_speed=110.0, orb_vx_max=140.0, gravity=160.0, elasticity=0.8,
+                 bad_orb_prob=0.5, goal_switch_interval=150, show_goal_cue=True, lives=5,
+                 obstacles=((0.2, 0.55, 14.0), (0.4, 0.4, 14.0), (0.6, 0.55, 14.0),
+                            (0.8, 0.4, 14.0), (0.5, 0.7, 14.0))),
+}
+
+_FIELDS = {f.name: f for f in dataclasses.fields(LevelSpec)}
+
+
+def make_level(level: int | str | LevelSpec | Mapping[str, Any] = 1, **overrides: Any) -> LevelSpec:
+    """Resolve a level number, name, spec or mapping of fields (plus overrides) to a valid spec.
+
+    A mapping may hold ``base`` (a level number to start from) and any LevelSpec field.
+    """
+    if isinstance(level, LevelSpec):
+        base, fields = level, {}
+    elif isinstance(level, Mapping):
+        fields = dict(level)
+        base = _named(fields.pop("base", 1))
+    else:
+        base, fields = _named(level), {}
+    fields.update(overrides)
+    unknown = sorted(set(fields) - set(_FIELDS))
+    if unknown:
+        raise ValueError(f"unknown level field(s) {unknown}; allowed: {sorted(_FIELDS)}")
+    if "obstacles" in fields:
+        fields["obstacles"] = tuple(tuple(float(v) for v in peg) for peg in fields["obstacles"])
+    return dataclasses.replace(base, **fields).validate()
+
+
+def _named(level: int | str) -> LevelSpec:
+    key = level
+    if isinstance(level, str) and level.removeprefix("level").isdigit():
+        key = int(level.removeprefix("level"))
+    if isinstance(key, bool) or key not in LEVELS:
+        raise ValueError(f"unknown level {level!r}; allowed: {sorted(LEVELS)} "
+                         "(or a LevelSpec / mapping of LevelSpec fields)")
+    return LEVELS[key]

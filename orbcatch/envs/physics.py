@@ -1,0 +1,160 @@
+"""The pymunk world of OrbCatch: walls, floor, a basket with inertia, orbs, pegs.
+
+The env owns the rules (score, lives, goal); this module owns the physics.  Catches and
+misses are detected by pymunk collision callbacks (``Space.on_collision``, pymunk >= 7):
+an orb touching the sensor inside the basket's mouth is a catch, an orb touching the
+floor is a miss.  Resolved orbs are removed after the physics sub-step that saw them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pymunk
+
+from orbcatch.envs.levels import ARENA_HEIGHT, LevelSpec
+
+ORB, CATCH_ZONE, FLOOR = 1, 2, 3  # pymunk collision types
+BASKET_HEIGHT = 26.0
+BASKET_FLOOR_GAP = 2.0
+WALL_THICKNESS = 4.0
+CUE_BAND = 14.0  # world units at the top reserved for the goal cue
+
+
+def _height(orb_state: tuple) -> float:
+    return orb_state[1]
+
+
+@dataclass(eq=False)  # hashed by identity: orbs are dict keys
+class Orb:
+    body: pymunk.Body
+    shape: pymunk.Circle
+    colour: int  # 0 or 1
+
+
+@dataclass
+class StepEvents:
+    """What happened during one agent step, split by orb colour."""
+
+    caught: list[int] = field(default_factory=list)  # colours of the caught orbs
+    missed: list[int] = field(default_factory=list)  # colours of the orbs that hit the floor
+
+
+class World:
+    """A pymunk space holding one OrbCatch arena; ``step(direction)`` advances one agent step."""
+
+    def __init__(self, spec: LevelSpec, rng: np.random.Generator) -> None:
+        self.spec, self.rng = spec, rng
+        self.width, self.height = spec.arena_width, ARENA_HEIGHT
+        self.step_dt = spec.physics_substeps * spec.substep_dt
+        self.space = pymunk.Space()
+        self.space.gravity = (0.0, -spec.gravity)
+        self.orbs: list[Orb] = []
+        self._by_shape: dict[pymunk.Shape, Orb] = {}
+        self._resolved: dict[Orb, bool] = {}  # orb -> caught (True) or missed (False)
+        self._build_arena()
+        self._build_basket()
+        self.space.on_collision(ORB, CATCH_ZONE, begin=self._on_resolve, data=True)
+        self.space.on_collision(ORB, FLOOR, begin=self._on_resolve, data=False)
+
+    # --- construction -------------------------------------------------------------------
+    def _build_arena(self) -> None:
+        w, h, e, static = self.width, self.height, self.spec.elasticity, self.space.static_body
+        walls = [((0, 0), (0, h)), ((w, 0), (w, h)), ((0, h), (w, h))]
+        for a, b in walls:
+            seg = pymunk.Segment(static, a, b, WALL_THICKNESS / 2)
+            seg.elasticity, seg.friction = e, 0.3
+            self.space.add(seg)
+        floor = pymunk.Segment(static, (0, 0), (w, 0), WALL_THICKNESS / 2)
+        floor.collision_type = FLOOR
+        self.space.add(floor)
+        for x_frac, y_frac, radius in self.spec.obstacles:
+            peg = pymunk.Circle(static, radius, (x_frac * w, y_frac * h))
+            peg.elasticity, peg.friction = e, 0.3
+            self.space.add(peg)
+
+    def _build_basket(self) -> None:
+        half, top = self.spec.basket_width / 2, BASKET_HEIGHT
+        self.basket = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+        self.basket.position = (self.width / 2, BASKET_FLOOR_GAP)
+        self.space.add(self.basket)
+        rim = [((-half, 0), (half, 0)), ((-half, 0), (-half, top)), ((half, 0), (half, top))]
+        for a, b in rim:
+            seg = pymunk.Segment(self.basket, a, b, 2.0)
+            seg.elasticity, seg.friction = 0.0, 0.8
+            self.space.add(seg)
+        zone = pymunk.Poly.create_box_bb(self.basket, pymunk.BB(-half + 2, 2, half - 2, top * 0.6))
+        zone.sensor, zone.collision_type = True, CATCH_ZONE
+        self.space.add(zone)
+        self.basket_x, self.basket_vx, self._set_vx = self.width / 2, 0.0, 0.0
+        half = self.spec.basket_width / 2 + WALL_THICKNESS / 2
+        self._basket_range = (half, self.width - half)  # where the basket's centre can go
+        self.orb_cache: list[tuple[float, float, int, pymunk.Body]] = []  # after the last step
+
+    # --- dynamics -----------------------------------------------------------------------
+    def spawn_orb(self, colour: int) -> None:
+        s = self.spec
+        body = pymunk.Body(1.0, pymunk.moment_for_circle(1.0, 0, s.orb_radius))
+        x = self.rng.uniform(s.orb_radius + WALL_THICKNESS, self.width - s.orb_radius - WALL_THICKNESS)
+        body.position = (float(x), self.height - CUE_BAND - s.orb_radius - WALL_THICKNESS)
+        body.velocity = (float(self.rng.uniform(-s.orb_vx_max, s.orb_vx_max)), -s.orb_speed)
+        shape = pymunk.Circle(body, s.orb_radius)
+        shape.elasticity, shape.friction, shape.collision_type = s.elasticity, 0.3, ORB
+        self.space.add(body, shape)
+        orb = Orb(body, shape, colour)
+        self.orbs.append(orb)
+        self._by_shape[shape] = orb
+        self.orb_cache = self.orb_states()
+
+    def step(self, direction: int) -> StepEvents:
+        """Advance one agent step; ``direction`` is -1 (LEFT), 0 (NOOP) or +1 (RIGHT).
+
+        The basket has inertia: v <- clip(v + direction * accel * dt, +-max_speed) while a
+        direction is held, v <- (1 - friction) * v otherwise; the walls stop it.
+        """
+        s, dt = self.spec, self.step_dt
+        if direction:
+            v = self.basket_vx + direction * s.basket_accel * dt
+            v = min(max(v, -s.basket_max_speed), s.basket_max_speed)
+        else:
+            v = self.basket_vx * (1.0 - s.basket_friction)
+        lo, hi = self._basket_range
+        target = self.basket_x + v * dt
+        hit_wall = not (lo <= target <= hi)
+        if hit_wall:  # arrive exactly at the wall this step, then stop
+            target = min(max(target, lo), hi)
+            v = (target - self.basket_x) / dt
+        if v != self._set_vx:
+            self.basket.velocity = (v, 0.0)
+            self._set_vx = v
+        events, space, substep_dt = StepEvents(), self.space, s.substep_dt
+        for _ in range(s.physics_substeps):
+            space.step(substep_dt)
+            if self._resolved:
+                self._remove_resolved(events)
+        self.basket_x = target  # pymunk integrated the same x; we keep our copy to skip a read
+        self.basket_vx = 0.0 if hit_wall else v
+        self.orb_cache = self.orb_states()
+        return events
+
+    def _on_resolve(self, arbiter: pymunk.Arbiter, space: pymunk.Space, caught: bool) -> None:
+        orb = self._by_shape.get(arbiter.shapes[0])
+        if orb is not None and orb not in self._resolved:
+            self._resolved[orb] = caught
+        arbiter.process_collision = False
+
+    def _remove_resolved(self, events: StepEvents) -> None:
+        for orb, caught in self._resolved.items():
+            (events.caught if caught else events.missed).append(orb.colour)
+            self.space.remove(orb.body, orb.shape)
+            del self._by_shape[orb.shape]
+            self.orbs.remove(orb)
+        self._resolved.clear()
+
+    def orb_states(self) -> list[tuple[float, float, int, pymunk.Body]]:
+        """(x, y, colour, body) of every orb in the air, lowest first (velocity: ``body``)."""
+        out = [(*orb.body.position, orb.colour, orb.body) for orb in self.orbs]
+        if len(out) > 1:
+            out.sort(key=_height)
+        return out

@@ -1,0 +1,93 @@
+"""``make_env``: one env with its preprocessing, built from Gymnasium's own wrappers.
+
+The pixel pipeline of DQN (Mnih et al. 2015), each step optional and set from config
+(``conf/preprocess/``):
+
+    RecordEpisodeStatistics -> MaxAndSkipObservation(frame_skip) -> GrayscaleObservation
+    -> ResizeObservation(resize) -> FrameStackObservation(frame_stack) -> your wrappers
+
+Gray frames are kept without a channel axis, so a stack of 4 is ``(4, 84, 84)`` uint8,
+channels first as torch expects.  Observations that are not images (OrbCatch
+``obs_type="state"``, CartPole) skip the image steps.  A student's own wrapper is a
+``_target_`` entry in ``preprocess.wrappers``: it is applied last, to the stacked frames.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Mapping, Sequence
+
+import gymnasium as gym
+import numpy as np
+from gymnasium.wrappers import (
+    FrameStackObservation,
+    GrayscaleObservation,
+    MaxAndSkipObservation,
+    RecordEpisodeStatistics,
+    ResizeObservation,
+)
+
+import orbcatch  # noqa: F401  (registers orbcatch/OrbCatch-v0)
+
+PREPROCESS_KEYS = ("frame_skip", "grayscale", "resize", "frame_stack", "wrappers")
+
+
+def is_image_space(space: gym.Space) -> bool:
+    return isinstance(space, gym.spaces.Box) and space.dtype == np.uint8 and len(space.shape) in (2, 3)
+
+
+def make_env(env_id: str, kwargs: Mapping[str, Any] | None = None,
+             max_episode_steps: int | None = None, preprocess: Mapping[str, Any] | None = None,
+             render_mode: str | None = None) -> gym.Env:
+    """Make ``env_id`` with ``kwargs`` and wrap it with the preprocessing of ``preprocess``.
+
+    ``preprocess`` keys: ``frame_skip`` (int, 1 = off), ``grayscale`` (bool), ``resize``
+    ((h, w) or null), ``frame_stack`` (int, 1 = off), ``wrappers`` (callables taking and
+    returning an env, applied last).
+    """
+    pre = dict(preprocess or {})
+    unknown = sorted(set(pre) - set(PREPROCESS_KEYS))
+    if unknown:
+        raise ValueError(f"unknown preprocess key(s) {unknown}; allowed: {list(PREPROCESS_KEYS)}")
+    if env_id not in gym.registry:
+        raise ValueError(f"unknown Gymnasium env id {env_id!r}; allowed: a registered id such as "
+                         "'orbcatch/OrbCatch-v0' or 'CartPole-v1'")
+    extra = {"render_mode": render_mode} if render_mode else {}
+    if max_episode_steps is not None:
+        extra["max_episode_steps"] = int(max_episode_steps)
+    env = gym.make(env_id, **dict(kwargs or {}), **extra)
+    env = RecordEpisodeStatistics(env)
+    skip = int(pre.get("frame_skip", 1))
+    if skip < 1:
+        raise ValueError(f"preprocess.frame_skip = {skip}; allowed: an integer >= 1")
+    if skip > 1:
+        env = MaxAndSkipObservation(env, skip=skip)
+    if is_image_space(env.observation_space):
+        if pre.get("grayscale", False) and len(env.observation_space.shape) == 3:
+            env = GrayscaleObservation(env, keep_dim=False)
+        if pre.get("resize"):
+            env = ResizeObservation(env, tuple(int(v) for v in pre["resize"]))
+    stack = int(pre.get("frame_stack", 1))
+    if stack < 1:
+        raise ValueError(f"preprocess.frame_stack = {stack}; allowed: an integer >= 1")
+    if stack > 1:
+        env = FrameStackObservation(env, stack_size=stack)
+    for wrapper in _as_list(pre.get("wrappers")):
+        env = _apply_wrapper(wrapper, env)
+    return env
+
+
+def _as_list(wrappers: Sequence[Callable] | Mapping[str, Callable] | None) -> list[Callable]:
+    if wrappers is None:
+        return []
+    if isinstance(wrappers, Mapping):  # a dict keeps Hydra overrides addressable by name
+        return [w for w in wrappers.values() if w is not None]
+    return list(wrappers)
+
+
+def _apply_wrapper(wrapper: Callable, env: gym.Env) -> gym.Env:
+    name = getattr(wrapper, "__qualname__", None) or getattr(getattr(wrapper, "func", None), "__qualname__", repr(wrapper))
+    out = wrapper(env)
+    if not isinstance(out, gym.Env):
+        raise TypeError(f"preprocess wrapper {name} returned {type(out).__name__}; "
+                        "allowed: a gymnasium.Env (a wrapper takes an env and returns an env)")
+    return out
