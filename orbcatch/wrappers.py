@@ -14,7 +14,8 @@ channels first as torch expects.  Observations that are not images (OrbCatch
 
 from __future__ import annotations
 
-from typing import Any, Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -59,13 +60,15 @@ def make_env(env_id: str, kwargs: Mapping[str, Any] | None = None,
     skip = int(pre.get("frame_skip", 1))
     if skip < 1:
         raise ValueError(f"preprocess.frame_skip = {skip}; allowed: an integer >= 1")
-    if skip > 1:
-        env = MaxAndSkipObservation(env, skip=skip)
+    if skip > 1:  # max-pooling the last two frames only makes sense for images
+        env = MaxAndSkipObservation(env, skip=skip) if is_image_space(env.observation_space) \
+            else ActionRepeat(env, skip)
     if is_image_space(env.observation_space):
         if pre.get("grayscale", False) and len(env.observation_space.shape) == 3:
-            env = GrayscaleObservation(env, keep_dim=False)
-        if pre.get("resize"):
-            env = ResizeObservation(env, tuple(int(v) for v in pre["resize"]))
+            env = FastGrayscaleObservation(env)
+        size = tuple(int(v) for v in pre.get("resize") or ())
+        if size and size != env.observation_space.shape[:2]:
+            env = ResizeObservation(env, size)
     stack = int(pre.get("frame_stack", 1))
     if stack < 1:
         raise ValueError(f"preprocess.frame_stack = {stack}; allowed: an integer >= 1")
@@ -74,6 +77,42 @@ def make_env(env_id: str, kwargs: Mapping[str, Any] | None = None,
     for wrapper in _as_list(pre.get("wrappers")):
         env = _apply_wrapper(wrapper, env)
     return env
+
+
+class FastGrayscaleObservation(GrayscaleObservation):
+    """Gymnasium's ``GrayscaleObservation(keep_dim=False)`` computed by OpenCV.
+
+    Gymnasium's version multiplies in float64 and sums (~230 us per 84x84 frame here, more
+    than the whole physics step); ``cv2.cvtColor`` gives the same gray image (ITU-R 601
+    weights instead of 709) in a few microseconds.  Same spaces, same wrapper semantics.
+    """
+
+    def __init__(self, env: gym.Env) -> None:
+        import cv2
+
+        super().__init__(env, keep_dim=False)
+        self.func = lambda obs: cv2.cvtColor(obs, cv2.COLOR_RGB2GRAY)
+
+
+class ActionRepeat(gym.Wrapper):
+    """Frame skip for non-image observations: repeat the action ``skip`` times, sum rewards.
+
+    (Gymnasium's ``MaxAndSkipObservation`` max-pools the last two observations, which is
+    right for flickering Atari frames and wrong for a state vector.)
+    """
+
+    def __init__(self, env: gym.Env, skip: int) -> None:
+        super().__init__(env)
+        self.skip = skip
+
+    def step(self, action):
+        total = 0.0
+        for _ in range(self.skip):
+            obs, reward, terminated, truncated, info = self.env.step(action)
+            total += float(reward)
+            if terminated or truncated:
+                break
+        return obs, total, terminated, truncated, info
 
 
 def _as_list(wrappers: Sequence[Callable] | Mapping[str, Callable] | None) -> list[Callable]:

@@ -18,8 +18,9 @@ time in seconds.  One agent step advances the world ``physics_substeps * substep
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
-from typing import Any, Mapping
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
 
 ARENA_BASE_WIDTH = 400.0
 ARENA_HEIGHT = 400.0
@@ -54,7 +55,7 @@ class LevelSpec:
     def arena_width(self) -> float:
         return ARENA_BASE_WIDTH * self.arena_scale
 
-    def validate(self) -> "LevelSpec":
+    def validate(self) -> LevelSpec:
         """Raise ``ValueError`` naming the field and its allowed values if out of range."""
         checks: list[tuple[str, bool, str]] = [
             ("arena_scale", self.arena_scale > 0, "> 0"),

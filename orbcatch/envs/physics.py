@@ -41,6 +41,9 @@ class StepEvents:
     missed: list[int] = field(default_factory=list)  # colours of the orbs that hit the floor
 
 
+NO_EVENTS = StepEvents()  # shared by the (many) steps where nothing happens: never mutated
+
+
 class World:
     """A pymunk space holding one OrbCatch arena; ``step(direction)`` advances one agent step."""
 
@@ -128,10 +131,12 @@ class World:
         if v != self._set_vx:
             self.basket.velocity = (v, 0.0)
             self._set_vx = v
-        events, space, substep_dt = StepEvents(), self.space, s.substep_dt
+        events, space, substep_dt = NO_EVENTS, self.space, s.substep_dt
         for _ in range(s.physics_substeps):
             space.step(substep_dt)
             if self._resolved:
+                if events is NO_EVENTS:
+                    events = StepEvents()
                 self._remove_resolved(events)
         self.basket_x = target  # pymunk integrated the same x; we keep our copy to skip a read
         self.basket_vx = 0.0 if hit_wall else v

@@ -17,7 +17,7 @@ lowest orb in the air that has the good colour (none: the terms are 0).
 
 from __future__ import annotations
 
-from typing import Mapping
+from collections.abc import Mapping
 
 SHAPING_TERMS = ("distance", "backstep", "potential", "step_cost")
 

@@ -19,7 +19,7 @@ def show_frame(window: Any, frame: np.ndarray, fps: int) -> Any:
     """Blit ``frame`` (H, W, 3) into the window (created on first use); returns the window."""
     pygame = _pygame()
     if window is None:
-        pygame.init()
+        pygame.display.init()  # not pygame.init(): no audio device needed
         pygame.display.set_caption("OrbCatch")
         window = {"screen": pygame.display.set_mode((frame.shape[1], frame.shape[0])),
                   "clock": pygame.time.Clock()}
