@@ -43,10 +43,8 @@ def as_stochastic(policy: np.ndarray, n_actions: int) -> np.ndarray:
 def backup_value(mdp: MDP, V: np.ndarray, s: int, a: int) -> float:
     """``sum_s' P^a_ss' [R^a_ss' + gamma V(s')]`` for one (s, a)."""
     total = 0.0
-    for s_next in range(mdp.n_states):
-        p = mdp.P[s, a, s_next]
-        if p > 0.0:
-            total += p * (mdp.R[s, a, s_next] + mdp.gamma * V[s_next])
+    for s_next in np.flatnonzero(mdp.P[s, a]):  # the s' with P^a_ss' > 0; the others add nothing
+        total += mdp.P[s, a, s_next] * (mdp.R[s, a, s_next] + mdp.gamma * V[s_next])
     return total
 
 

@@ -1,0 +1,4 @@
+defaults:
+  - dqn
+name: double_dqn
+double_dqn: true

@@ -1,0 +1,24 @@
+# Deep Q-learning (Mnih et al. 2015), orbcatch/agents/dqn.py.  Names as in SB3 / CleanRL.
+name: dqn
+family: online
+lr: 2.5e-4                # Adam step size
+gamma: 0.99               # discount
+batch_size: 32
+buffer_size: 100000       # replay memory H, in transitions (~7 KB each for 84x84 gray stacks)
+learning_starts: 5000     # env steps of random-ish play before the first update
+train_freq: 4             # env steps between updates
+gradient_steps: 1         # updates each time
+target_update_interval: 1000  # env steps between target syncs (C on the slide)
+tau: 1.0                  # 1: hard copy; < 1: Polyak averaging every interval
+exploration_fraction: 0.1 # share of total_steps over which epsilon falls linearly
+initial_epsilon: 1.0
+final_epsilon: 0.02
+loss: huber               # huber | mse
+optimizer: adam           # adam | rmsprop
+adam_eps: 1.5e-4
+max_grad_norm: 10.0       # gradient-norm clipping (null: off)
+double_dqn: false         # van Hasselt et al. 2016
+n_step: 1                 # n-step returns
+prioritized: false        # prioritized replay (Schaul et al. 2016)
+per_alpha: 0.6
+per_beta0: 0.4            # importance-weight exponent, annealed to 1 over the run

@@ -1,0 +1,5 @@
+# First-visit Monte Carlo evaluation of the uniformly random policy (deck 001 'Monte Carlo Sampling')
+family: tabular
+name: monte_carlo
+gamma: 1.0
+episodes: 1000

@@ -1,0 +1,75 @@
+"""Value tables as the slides draw them: the grid, a number per cell, the greedy action as an arrow."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from orbcatch.tabular.gridworlds import GridLayout  # noqa: E402
+
+MAX_PRINTED = 12  # rows / columns printed in full; bigger grids print their top-left corner
+MAX_ANNOTATED = 40  # cells per side that get numbers and arrows in the heatmap
+
+
+def format_table(values: np.ndarray, layout: GridLayout, policy: np.ndarray | None = None,
+                 decimals: int = 2, terminal: np.ndarray | None = None) -> str:
+    """The value table as text, one line per grid row; e.g. ``  0.78 ↑   0.75 ←   0.71 ←   0.49 ←``."""
+    rows, cols = layout.shape
+    shown_r, shown_c = min(rows, MAX_PRINTED), min(cols, MAX_PRINTED)
+    width = decimals + 5
+    lines = []
+    for r in range(shown_r):
+        cells = []
+        for c in range(shown_c):
+            s = layout.cell_state[r, c]
+            label = layout.labels.get((r, c))
+            if s < 0:
+                text = (label or "#").center(width + 2)
+            elif label is not None and (terminal is None or terminal[s] or label in ("+1", "-1")):
+                text = f"{label:>{width}}  "
+            else:
+                arrow = layout.arrows[int(policy[s])] if policy is not None and not (
+                    terminal is not None and terminal[s]) else " "
+                text = f"{values[s]:>{width}.{decimals}f} {arrow}"
+            cells.append(text)
+        lines.append(" ".join(cells))
+    if (shown_r, shown_c) != (rows, cols):
+        lines.append(f"(top-left {shown_r} x {shown_c} of {rows} x {cols} cells)")
+    return "\n".join(lines)
+
+
+def heatmap_figure(values: np.ndarray, layout: GridLayout, policy: np.ndarray | None = None,
+                   title: str = "", terminal: np.ndarray | None = None) -> Figure:
+    """V as a heatmap laid out as the grid, with the value and greedy arrow written in each cell."""
+    rows, cols = layout.shape
+    grid = np.full((rows, cols), np.nan)
+    inside = layout.cell_state >= 0
+    grid[inside] = values[layout.cell_state[inside]]
+    size = min(12.0, max(4.0, 0.9 * cols)), min(12.0, max(3.0, 0.9 * rows))
+    fig, ax = plt.subplots(figsize=size)
+    image = ax.imshow(grid, cmap="viridis", interpolation="nearest")
+    fig.colorbar(image, ax=ax, fraction=0.046, pad=0.04)
+    if rows <= MAX_ANNOTATED and cols <= MAX_ANNOTATED:
+        for (r, c), s in np.ndenumerate(layout.cell_state):
+            label = layout.labels.get((r, c))
+            if s < 0:
+                ax.text(c, r, label or "", ha="center", va="center", color="grey")
+                continue
+            end = terminal is not None and terminal[s]
+            arrow = "" if policy is None or end or label in ("+1", "-1") else layout.arrows[int(policy[s])]
+            text = label if label is not None and (end or label in ("+1", "-1")) else f"{values[s]:.2f}\n{arrow}"
+            ax.text(c, r, text, ha="center", va="center", color="white", fontsize=9)
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.set_title(title)
+    fig.tight_layout()
+    return fig
+
+
+def save_heatmap(fig: Figure, path: str) -> None:
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
