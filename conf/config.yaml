@@ -1,0 +1,48 @@
+# orbcatch: the main config.  `python train.py` = DQN on OrbCatch level 1 from pixels.
+# Every choice is a config group (conf/<group>/<name>.yaml); override any key on the
+# command line, e.g. `python train.py env=level3 model=nature_cnn agent.lr=1e-4`.
+defaults:
+  - _self_               # first: every group below (and experiment) may override these keys
+  - agent: dqn
+  - model: small_cnn
+  - reward: potential
+  - preprocess: gray84_stack4
+  - env: level1          # after agent/model: an env file may bring tuned defaults (cartpole)
+  - experiment: null     # presets, e.g. experiment=quick
+  - override hydra/launcher: joblib   # `-m` sweeps run as local parallel processes
+
+seed: 0
+total_steps: 60000        # env steps (agent steps, after frame skip), all envs together
+device: auto              # auto (CUDA when present) | cpu | cuda | cuda:1 ...
+resume: null              # a run directory or checkpoint file to continue
+num_envs: 1               # parallel envs (Gymnasium SyncVectorEnv)
+torch_threads: 0          # 0: torch's default (all cores); set 1 for parallel sweep jobs
+progress: true            # live progress bar (step, SPS, game score, epsilon)
+
+eval:
+  every_steps: 10000      # 0: only at the end
+  episodes: 10
+  epsilon: 0.0            # greedy evaluation
+  seed: 1000000           # evaluation episodes use seeds seed, seed + 1, ...
+  video: true             # a GIF of the first episode, in the run dir and TensorBoard
+
+checkpoint:
+  every_steps: 20000      # periodic checkpoints (last.pt); best.pt follows the eval score
+  save_replay: false      # also save the replay memory (large) for an exact resume
+
+hydra:
+  run:
+    dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}_${hydra:runtime.choices.agent}_${hydra:runtime.choices.env}
+  sweep:
+    dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
+    subdir: ${hydra:job.num}_${hydra:job.override_dirname}
+  job:
+    chdir: false
+    config:
+      override_dirname:
+        exclude_keys: [seed]
+  job_logging:
+    formatters:
+      simple:
+        format: "[%(asctime)s] %(message)s"
+        datefmt: "%H:%M:%S"

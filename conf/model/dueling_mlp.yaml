@@ -1,0 +1,3 @@
+defaults:
+  - mlp
+dueling: true

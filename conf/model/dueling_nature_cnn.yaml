@@ -1,0 +1,3 @@
+defaults:
+  - nature_cnn
+dueling: true

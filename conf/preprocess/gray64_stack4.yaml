@@ -1,0 +1,3 @@
+defaults:
+  - gray84_stack4
+resize: [64, 64]

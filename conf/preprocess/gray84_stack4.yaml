@@ -1,0 +1,6 @@
+# DQN's preprocessing (Mnih et al. 2015): frame skip, gray, 84x84, stack of 4.
+frame_skip: 2
+grayscale: true
+resize: [84, 84]
+frame_stack: 4
+wrappers: {}   # your own: {name: {_target_: my_module.MyWrapper, _partial_: true, ...}}

@@ -1,0 +1,2 @@
+# A small cost per step.
+terms: {step_cost: 0.01}

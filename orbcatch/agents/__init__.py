@@ -1,0 +1,1 @@
+"""Agents: each exposes act / update / state_dict, and shares the one loop in orbcatch.loop."""

@@ -1,0 +1,93 @@
+"""TensorBoard and console logging, with CleanRL's tag namespaces.
+
+* ``charts/`` -- what the agent experiences: episodic game score, shaped return, length,
+  catch rate, epsilon, SPS;
+* ``losses/`` -- what the learner sees: TD loss, mean Q, gradient norm, target lag;
+* ``eval/``   -- greedy evaluation on fixed seeds: game score, catch rate, the video.
+
+The hyperparameters go in as a text table (CleanRL) and as TensorBoard HParams, so the
+HParams dashboard of a sweep folder compares runs directly.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from torch.utils.tensorboard import SummaryWriter
+from torch.utils.tensorboard.summary import hparams
+
+
+def flatten(d: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, Mapping):
+            out.update(flatten(v, key + "."))
+        else:
+            out[key] = v
+    return out
+
+
+class RunLogger:
+    """One SummaryWriter per run, in ``<run dir>/tb``; optional tqdm progress bar."""
+
+    def __init__(self, run_dir: Path, total_steps: int, progress: bool = True, purge_step: int | None = None) -> None:
+        self.writer = SummaryWriter(str(Path(run_dir) / "tb"), purge_step=purge_step)
+        self.bar = None
+        if progress:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total_steps, initial=purge_step or 0, unit="step", mininterval=1.0,
+                            dynamic_ncols=True, leave=False)
+
+    def scalar(self, tag: str, value: float, step: int) -> None:
+        self.writer.add_scalar(tag, float(value), step)
+
+    def scalars(self, values: Mapping[str, float], step: int) -> None:
+        for tag, value in values.items():
+            self.writer.add_scalar(tag, float(value), step)
+
+    def histogram(self, tag: str, values: np.ndarray, step: int) -> None:
+        self.writer.add_histogram(tag, np.asarray(values), step)
+
+    def hyperparameters(self, config: Mapping[str, Any], metrics: Mapping[str, float]) -> None:
+        """Text table + HParams (numbers, strings and bools only; lists become strings)."""
+        flat = flatten(config)
+        rows = "\n".join(f"|{k}|{v}|" for k, v in flat.items())
+        self.writer.add_text("hyperparameters", "|param|value|\n|-|-|\n" + rows)
+        hp = {k: (v if isinstance(v, (int, float, str, bool)) else str(v)) for k, v in flat.items()}
+        exp, ssi, sei = hparams(hp, dict(metrics))
+        for summary in (exp, ssi, sei):
+            self.writer.file_writer.add_summary(summary)
+
+    def video(self, tag: str, frames: list[np.ndarray], step: int, fps: int = 20) -> None:
+        """An animated GIF in TensorBoard's Images tab (no moviepy needed)."""
+        from PIL import Image
+        from tensorboard.compat.proto.summary_pb2 import Summary
+
+        images = [Image.fromarray(np.asarray(f)) for f in frames]
+        buffer = io.BytesIO()
+        images[0].save(buffer, format="GIF", save_all=True, append_images=images[1:],
+                       duration=int(1000 / fps), loop=0)
+        h, w = frames[0].shape[:2]
+        image = Summary.Image(height=h, width=w, colorspace=3, encoded_image_string=buffer.getvalue())
+        self.writer.file_writer.add_summary(Summary(value=[Summary.Value(tag=tag, image=image)]), step)
+
+    def image(self, tag: str, image: np.ndarray, step: int) -> None:
+        self.writer.add_image(tag, np.asarray(image), step, dataformats="HWC" if image.ndim == 3 else "HW")
+
+    def progress(self, step: int, **figures: float) -> None:
+        if self.bar is not None:
+            self.bar.n = step
+            self.bar.set_postfix({k: f"{v:.3g}" for k, v in figures.items()}, refresh=False)
+            self.bar.refresh()
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+        self.writer.flush()
+        self.writer.close()

@@ -1,0 +1,78 @@
+"""The online training loop of DQN, top to bottom: collect -> store -> learn -> sync -> log.
+
+One loop for every online agent of the project; evaluation, checkpoints and the run
+directory are handled by ``orbcatch.run.Run`` so that all agents share them.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+import torch
+from omegaconf import DictConfig
+
+from orbcatch import builders
+from orbcatch.run import Run, TrainingDiverged
+
+
+def linear_schedule(start: float, end: float, duration: int, t: int) -> float:
+    """epsilon_t = start + (end - start) * min(t / duration, 1)  (the slide's decaying epsilon)."""
+    return start + (end - start) * min(t / max(duration, 1), 1.0)
+
+
+def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
+    a, n_envs = cfg.agent, cfg.num_envs
+    envs = builders.vector_env(run.env_factory, n_envs)
+    obs_space, n_actions = envs.single_observation_space, int(envs.single_action_space.n)
+    agent = builders.dqn_agent(cfg, obs_space.shape, n_actions, run.device)
+    memory = builders.replay_memory(cfg, obs_space, n_envs)
+    run.log_start(agent.q_network, memory)
+    global_step = run.restore(agent, memory)
+    obs, _ = envs.reset(seed=cfg.seed + global_step)
+    exploration_steps = int(a.exploration_fraction * cfg.total_steps)
+    next_update = max(a.learning_starts, global_step) + a.train_freq
+    next_sync = global_step + a.target_update_interval
+    start_step, start_time, last, next_log = global_step, time.perf_counter(), {}, agent.updates + 100
+
+    while global_step < cfg.total_steps:
+        # --- collect: epsilon-greedy on the online network --------------------------------
+        epsilon = linear_schedule(a.initial_epsilon, a.final_epsilon, exploration_steps, global_step)
+        actions = agent.act(obs, epsilon)
+        next_obs, rewards, terminated, truncated, infos = envs.step(actions)
+        # --- store: the *final* observation of an ended episode, not the reset one ---------
+        real_next = next_obs
+        if "_final_obs" in infos:
+            real_next = next_obs.copy()
+            for i in np.flatnonzero(infos["_final_obs"]):
+                real_next[i] = infos["final_obs"][i]
+            run.log_episodes(infos["final_info"], infos["_final_info"], global_step + n_envs)
+        memory.add(obs, actions, rewards, real_next, terminated, truncated)
+        obs = next_obs
+        global_step += n_envs
+
+        # --- learn: gradient_steps updates every train_freq env steps ----------------------
+        if global_step >= next_update:
+            next_update += a.train_freq
+            beta = linear_schedule(a.per_beta0, 1.0, cfg.total_steps, global_step)
+            for _ in range(a.gradient_steps):
+                batch = memory.sample(a.batch_size, beta)
+                last = agent.update(batch)
+                if not torch.isfinite(last["td_loss"]):
+                    raise TrainingDiverged(global_step, float(last["td_loss"]))
+                memory.update_priorities(batch.indices, last["td_errors"].cpu().numpy())
+        # --- sync the target network theta^- every C steps ---------------------------------
+        if global_step >= next_sync:
+            next_sync += a.target_update_interval
+            agent.sync_target()
+
+        # --- log, evaluate, checkpoint -----------------------------------------------------
+        if agent.updates >= next_log:  # every 100 updates
+            next_log += 100
+            run.log_learner(last, agent, global_step)
+        sps = (global_step - start_step) / max(time.perf_counter() - start_time, 1e-9)
+        run.tick(global_step, epsilon=epsilon, sps=sps)
+        run.maybe_evaluate(agent, global_step, memory)
+    envs.close()
+    return run.finish(agent, global_step, memory)

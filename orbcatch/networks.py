@@ -1,0 +1,103 @@
+"""Q-networks: ``Q(s, .; theta)``, one output per action.
+
+* ``nature_cnn`` -- Mnih et al. 2015 (Nature): conv 32x8x8/4, 64x4x4/2, 64x3x3/1, fc 512;
+* ``small_cnn`` -- Mnih et al. 2013 (NIPS workshop): conv 16x8x8/4, 32x4x4/2, fc 256;
+* ``mlp`` -- fully connected, for state vectors (OrbCatch ``obs_type="state"``, CartPole).
+
+Each takes a ``dueling`` flag (Wang et al. 2016): ``Q(s, a) = V(s) + A(s, a) - mean_a A(s, a)``.
+Image inputs are uint8 ``(batch, C, H, W)``; they are divided by 255 inside the network,
+so the replay memory keeps bytes.  An image of shape ``(H, W, C)`` or ``(H, W)`` is
+permuted/unsqueezed to channels-first here as well.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import torch
+from torch import nn
+
+
+class QHead(nn.Module):
+    """Features -> Q-values: a linear layer, or the dueling streams V and A."""
+
+    def __init__(self, in_features: int, hidden: int, n_actions: int, dueling: bool) -> None:
+        super().__init__()
+        self.dueling = dueling
+        if dueling:
+            self.value = nn.Sequential(nn.Linear(in_features, hidden), nn.ReLU(), nn.Linear(hidden, 1))
+            self.advantage = nn.Sequential(nn.Linear(in_features, hidden), nn.ReLU(), nn.Linear(hidden, n_actions))
+        else:
+            self.q = nn.Sequential(nn.Linear(in_features, hidden), nn.ReLU(), nn.Linear(hidden, n_actions))
+
+    def forward(self, features: torch.Tensor) -> torch.Tensor:
+        if not self.dueling:
+            return self.q(features)  # (batch, n_actions)
+        advantage = self.advantage(features)
+        return self.value(features) + advantage - advantage.mean(dim=1, keepdim=True)
+
+
+def _channels_first(obs_shape: Sequence[int]) -> tuple[tuple[int, int, int], bool, bool]:
+    """(C, H, W), whether to permute HWC input, whether to add a channel axis."""
+    if len(obs_shape) == 2:
+        return (1, *obs_shape), False, True
+    c, h, w = obs_shape
+    if c > 4 and w <= 4:  # (H, W, C) image
+        return (w, c, h), True, False
+    return (c, h, w), False, False
+
+
+class ConvQNetwork(nn.Module):
+    """Conv torso + Q head; ``layers`` are (out_channels, kernel, stride) triples."""
+
+    def __init__(self, obs_shape: Sequence[int], n_actions: int, layers: Sequence[Sequence[int]],
+                 hidden: int, dueling: bool = False) -> None:
+        super().__init__()
+        (c, h, w), self.permute, self.unsqueeze = _channels_first(obs_shape)
+        convs, in_ch = [], c
+        for out_ch, kernel, stride in layers:
+            convs += [nn.Conv2d(in_ch, out_ch, kernel, stride), nn.ReLU()]
+            in_ch = out_ch
+        self.torso = nn.Sequential(*convs, nn.Flatten())
+        with torch.no_grad():
+            n_features = self.torso(torch.zeros(1, c, h, w)).shape[1]
+        self.head = QHead(n_features, hidden, n_actions, dueling)
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        x = obs.float() / 255.0  # uint8 in, scaled inside
+        if self.unsqueeze:
+            x = x.unsqueeze(1)
+        elif self.permute:
+            x = x.permute(0, 3, 1, 2)
+        return self.head(self.torso(x))  # (batch, n_actions)
+
+
+def nature_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool = False, hidden: int = 512) -> nn.Module:
+    """Mnih et al. 2015: the DQN of the Nature paper."""
+    return ConvQNetwork(obs_shape, n_actions, [(32, 8, 4), (64, 4, 2), (64, 3, 1)], hidden, dueling)
+
+
+def small_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool = False, hidden: int = 256) -> nn.Module:
+    """Mnih et al. 2013: the first DQN (two conv layers), 4x cheaper than nature_cnn."""
+    return ConvQNetwork(obs_shape, n_actions, [(16, 8, 4), (32, 4, 2)], hidden, dueling)
+
+
+class MLPQNetwork(nn.Module):
+    """Fully connected Q-network for vector observations."""
+
+    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden_sizes: Sequence[int] = (120, 84),
+                 dueling: bool = False) -> None:
+        super().__init__()
+        sizes, layers = [int(torch.tensor(obs_shape).prod())] + list(hidden_sizes[:-1]), []
+        for a, b in zip(sizes, sizes[1:]):
+            layers += [nn.Linear(a, b), nn.ReLU()]
+        self.torso = nn.Sequential(nn.Flatten(), *layers)
+        self.head = QHead(sizes[-1], hidden_sizes[-1], n_actions, dueling)
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.head(self.torso(obs.float()))  # (batch, n_actions)
+
+
+def mlp(obs_shape: Sequence[int], n_actions: int, hidden_sizes: Sequence[int] = (120, 84),
+        dueling: bool = False) -> nn.Module:
+    return MLPQNetwork(obs_shape, n_actions, tuple(hidden_sizes), dueling)
