@@ -7,6 +7,8 @@ Q-learning by taking V(s) = Q(s, pi(s))").
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import gymnasium as gym
 import numpy as np
 
@@ -28,8 +30,12 @@ def q_learning_update(Q: np.ndarray, s: int, a: int, r: float, s_next: int, term
 
 
 def q_learning(env: gym.Env, *, episodes: int, gamma: float, alpha: LearningRate, explorer: Explorer,
-               rng: np.random.Generator, Q: np.ndarray | None = None) -> LearningResult:
-    """Deck 000 'Q-Learning Algorithm (3)': choose a, execute it, observe r and s', update, s <- s'."""
+               rng: np.random.Generator, Q: np.ndarray | None = None,
+               stop_when: Callable[[np.ndarray], bool] | None = None) -> LearningResult:
+    """Deck 000 'Q-Learning Algorithm (3)': choose a, execute it, observe r and s', update, s <- s'.
+
+    ``stop_when(Q)``, checked after each episode, ends training early (e.g. once Q is optimal).
+    """
     S, A = table_sizes(env)
     Q = np.zeros((S, A)) if Q is None else Q
     result = LearningResult(Q.max(axis=1), Q)
@@ -43,6 +49,8 @@ def q_learning(env: gym.Env, *, episodes: int, gamma: float, alpha: LearningRate
             s, done, ret, length = int(s_next), terminated or truncated, ret + r, length + 1
         result.updates += length
         result.log_episode(ret, length)
+        if stop_when is not None and stop_when(Q):
+            break
     result.values = Q.max(axis=1)
     return result
 

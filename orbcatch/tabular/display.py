@@ -12,7 +12,7 @@ from matplotlib.figure import Figure  # noqa: E402
 from orbcatch.tabular.gridworlds import GridLayout  # noqa: E402
 
 MAX_PRINTED = 12  # rows / columns printed in full; bigger grids print their top-left corner
-MAX_ANNOTATED = 40  # cells per side that get numbers and arrows in the heatmap
+MAX_ANNOTATED = 150  # grids of at most this many cells get numbers and arrows in the heatmap
 
 
 def format_table(values: np.ndarray, layout: GridLayout, policy: np.ndarray | None = None,
@@ -53,7 +53,7 @@ def heatmap_figure(values: np.ndarray, layout: GridLayout, policy: np.ndarray | 
     fig, ax = plt.subplots(figsize=size)
     image = ax.imshow(grid, cmap="viridis", interpolation="nearest")
     fig.colorbar(image, ax=ax, fraction=0.046, pad=0.04)
-    if rows <= MAX_ANNOTATED and cols <= MAX_ANNOTATED:
+    if rows * cols <= MAX_ANNOTATED:
         for (r, c), s in np.ndenumerate(layout.cell_state):
             label = layout.labels.get((r, c))
             if s < 0:

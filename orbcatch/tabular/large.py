@@ -44,12 +44,13 @@ def large_gridworld(rows: int, cols: int, *, slip: float = 0.0, step_reward: flo
         nr, nc = np.where(inside, nr, r), np.where(inside, nc, c)
         stay = blocked[nr, nc]
         neighbour[d] = np.where(stay, r * cols + c, nr * cols + nc)
-    next_state = np.empty((S, A, K), dtype=np.int32)
+    slots = np.empty((K, S, A), dtype=np.int32)  # successor slot k of every (s, a), contiguous per k
     prob = np.empty((1, A, K))
     for a in range(A):
         for k, (direction, p) in enumerate(outcomes[a][:K]):
-            next_state[:, a, k] = neighbour[direction]
+            slots[k, :, a] = neighbour[direction]
             prob[0, a, k] = p
+    next_state = slots.transpose(1, 2, 0)  # (S, A, K) view
     reward = np.where(next_state == goal, goal_reward, step_reward).astype(np.float32)
     terminal = blocked.ravel().copy()
     terminal[goal] = True

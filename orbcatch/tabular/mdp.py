@@ -25,7 +25,7 @@ def check_probabilities(P: np.ndarray, name: str = "P") -> None:
     bad = (P < -ATOL) | (P > 1 + ATOL) | ~np.isfinite(P)
     if bad.any():
         s, a, s2 = map(int, np.argwhere(bad)[0])
-        raise ValueError(f"{name}[s={s}, a={a}, s'={s2}] = {P[s, a, s2]!r}: probabilities must lie in [0, 1]")
+        raise ValueError(f"{name}[s={s}, a={a}, s'={s2}] = {float(P[s, a, s2]):.6g}: probabilities must lie in [0, 1]")
     sums = P.sum(axis=-1)
     off = np.abs(sums - 1.0) > 1e-6
     if off.any():

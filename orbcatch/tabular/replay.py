@@ -14,6 +14,8 @@ gamma = 0.9), where forward Q-learning moves it one step per episode.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import gymnasium as gym
 import numpy as np
 
@@ -26,9 +28,9 @@ Experience = tuple[int, int, int, float, bool]  # (s, s', a, r, terminated), the
 
 def experience_replay(env: gym.Env, *, episodes: int, gamma: float, alpha: LearningRate,
                       explorer: Explorer, rng: np.random.Generator, memory: int | None = None,
-                      passes: int = 1) -> LearningResult:
+                      passes: int = 1, stop_when: Callable[[np.ndarray], bool] | None = None) -> LearningResult:
     """Online Q-learning, plus ``passes`` backward replays of the last ``memory`` paths (all when
-    None) after every episode."""
+    None) after every episode; ``stop_when(Q)`` as in ``control.q_learning``."""
     S, A = table_sizes(env)
     Q = np.zeros((S, A))
     result = LearningResult(Q.max(axis=1), Q)
@@ -53,5 +55,7 @@ def experience_replay(env: gym.Env, *, episodes: int, gamma: float, alpha: Learn
                     result.updates += 1
         result.updates += len(path)
         result.log_episode(ret, len(path))
+        if stop_when is not None and stop_when(Q):
+            break
     result.values = Q.max(axis=1)
     return result

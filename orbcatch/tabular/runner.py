@@ -47,7 +47,8 @@ def _plain(node: Any) -> dict[str, Any]:
 
 
 def _check_fields(group: str, params: dict[str, Any], fn: Any, what: str) -> None:
-    allowed = [p for p in inspect.signature(fn).parameters if p not in ("world", "rng")]
+    hidden = ("world", "rng", "gamma") if group == "env" else ("world", "rng")  # the discount is agent.gamma
+    allowed = [p for p in inspect.signature(fn).parameters if p not in hidden]
     for key, value in params.items():
         if key not in allowed:
             raise ValueError(f"{group}.{key}: not a field of {what}; allowed fields: {', '.join(allowed)}")

@@ -73,10 +73,22 @@ class SparseMDP:
         return self._expected_reward
 
     def expected_next_value(self, V: np.ndarray) -> np.ndarray:
-        """``sum_s' P[s, a, s'] V(s')`` as a gather over the successor lists, shape (S, A)."""
-        if self.prob.shape[-1] == 1 and self.next_state.shape[-1] == 1:
-            return V[self.next_state[..., 0]]
-        return (self.prob * V[self.next_state]).sum(-1)
+        """``sum_s' P[s, a, s'] V(s')`` as a gather over the successor lists, shape (S, A).
+
+        One successor slot k at a time: ``V[next_state[..., k]]`` is an (S, A) gather, and when
+        ``next_state`` is a view of a ``(K, S, A)`` array (as ``large_gridworld`` builds it) each
+        slot is contiguous, about twice as fast as gathering the whole (S, A, K) block at once.
+        """
+        K = self.next_state.shape[-1]
+        total = V[self.next_state[..., 0]]  # (S, A)
+        if K == 1:
+            return total  # a single successor has probability 1
+        total *= self.prob[..., 0]
+        for k in range(1, K):
+            term = V[self.next_state[..., k]]
+            term *= self.prob[..., k]
+            total += term
+        return total
 
     def q_values(self, V: np.ndarray) -> np.ndarray:
         return self.expected_reward + self.gamma * self.expected_next_value(V)
