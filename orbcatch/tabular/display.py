@@ -29,7 +29,7 @@ def format_table(values: np.ndarray, layout: GridLayout, policy: np.ndarray | No
             label = layout.labels.get((r, c))
             if s < 0:
                 text = (label or "#").center(width + 2)
-            elif label is not None and (terminal is None or terminal[s] or label in ("+1", "-1")):
+            elif label is not None:  # terminal or special cells print their label (+1, G, T, H, cliff)
                 text = f"{label:>{width}}  "
             else:
                 arrow = layout.arrows[int(policy[s])] if policy is not None and not (
@@ -49,7 +49,7 @@ def heatmap_figure(values: np.ndarray, layout: GridLayout, policy: np.ndarray | 
     grid = np.full((rows, cols), np.nan)
     inside = layout.cell_state >= 0
     grid[inside] = values[layout.cell_state[inside]]
-    size = min(12.0, max(4.0, 0.9 * cols)), min(12.0, max(3.0, 0.9 * rows))
+    size = min(12.0, max(5.5, 0.9 * cols)), min(12.0, max(3.5, 0.9 * rows))
     fig, ax = plt.subplots(figsize=size)
     image = ax.imshow(grid, cmap="viridis", interpolation="nearest")
     fig.colorbar(image, ax=ax, fraction=0.046, pad=0.04)
@@ -59,13 +59,13 @@ def heatmap_figure(values: np.ndarray, layout: GridLayout, policy: np.ndarray | 
             if s < 0:
                 ax.text(c, r, label or "", ha="center", va="center", color="grey")
                 continue
-            end = terminal is not None and terminal[s]
-            arrow = "" if policy is None or end or label in ("+1", "-1") else layout.arrows[int(policy[s])]
-            text = label if label is not None and (end or label in ("+1", "-1")) else f"{values[s]:.2f}\n{arrow}"
-            ax.text(c, r, text, ha="center", va="center", color="white", fontsize=9)
+            arrow = "" if policy is None or (terminal is not None and terminal[s]) else layout.arrows[int(policy[s])]
+            text = label if label is not None else f"{values[s]:.2f}\n{arrow}"
+            light = image.norm(values[s]) > 0.6  # dark text on the bright end of viridis
+            ax.text(c, r, text, ha="center", va="center", color="black" if light else "white", fontsize=9)
     ax.set_xticks([])
     ax.set_yticks([])
-    ax.set_title(title)
+    ax.set_title(title, fontsize=10)
     fig.tight_layout()
     return fig
 

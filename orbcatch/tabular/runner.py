@@ -15,6 +15,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 
 from orbcatch.tabular.agents import AGENTS, Solution
@@ -82,18 +83,18 @@ def validate(cfg: Any) -> tuple[str, dict[str, Any], str, dict[str, Any]]:
     return agent, agent_params, world, env_params
 
 
-def evaluate_policy(world: World, policy: np.ndarray, episodes: int, seed: int) -> tuple[list[float], int]:
-    """Undiscounted returns of the greedy policy on the world's own (unshaped) reward."""
-    env = world.make_env(False)
-    returns, steps = [], 0
-    for episode in range(episodes):
-        s, _ = env.reset(seed=seed if episode == 0 else None)
-        done, ret = False, 0.0
-        while not done:
-            s, r, terminated, truncated, _ = env.step(int(policy[int(s)]))
-            ret, steps, done = ret + float(r), steps + 1, terminated or truncated
-        returns.append(ret)
-    return returns, steps
+def evaluate_greedy(world: World, policy: np.ndarray, episodes: int, seed: int) -> dict[str, Any]:
+    """The project's one evaluation protocol (``orbcatch.evaluation``): episodes with seeds seed,
+    seed + 1, ... on the world's own (unshaped) reward, acting by the greedy policy table."""
+    from orbcatch.evaluation import evaluate
+
+    def make_eval_env(render_mode: str | None = None) -> gym.Env:
+        env = world.make_env(False)
+        env = gym.wrappers.TransformObservation(env, np.asarray, env.observation_space)  # obs[None] works
+        return gym.wrappers.RecordEpisodeStatistics(env)
+
+    table = np.asarray(policy)
+    return evaluate(lambda obs: table[np.asarray(obs, dtype=np.int64)], make_eval_env, episodes, seed)
 
 
 def _grid_values(values: np.ndarray, world: World) -> list[list[float | None]]:
@@ -127,7 +128,8 @@ def run_tabular(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
     run_dir.mkdir(parents=True, exist_ok=True)
     seed = int(cfg.get("seed", 0) or 0)
     eval_cfg = cfg.get("eval", None) or {}
-    eval_episodes = int(eval_cfg.get("episodes", 100)) if hasattr(eval_cfg, "get") else 100
+    eval_episodes = int(eval_cfg.get("episodes", 100))
+    eval_seed = int(eval_cfg.get("seed", seed + 1_000_000))
     rng = np.random.default_rng(seed)
     gamma = float(agent_params.get("gamma", inspect.signature(AGENTS[agent]).parameters["gamma"].default))
 
@@ -135,7 +137,7 @@ def run_tabular(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
     start = time.perf_counter()
     solution = AGENTS[agent](world, rng, **agent_params)
     wall = time.perf_counter() - start
-    returns, eval_steps = evaluate_policy(world, solution.policy, eval_episodes, seed + 1)
+    evaluation = evaluate_greedy(world, solution.policy, eval_episodes, eval_seed)
 
     env_steps = solution.learning.env_steps if solution.learning is not None else 0
     terminal = getattr(world.mdp, "terminal", None)
@@ -144,8 +146,8 @@ def run_tabular(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
     print(format_table(solution.values, world.layout, solution.policy, terminal=terminal))
     summary: dict[str, Any] = {
         "agent": agent, "env": world_name, "seed": seed,
-        "episodes": eval_episodes, "return_mean": float(np.mean(returns)), "return_std": float(np.std(returns)),
-        "env_steps": int(env_steps), "eval_env_steps": int(eval_steps), "wall_seconds": wall,
+        **{k: v for k, v in evaluation.items() if k not in ("scores",)},
+        "env_steps": int(env_steps), "wall_seconds": wall,
         "sps": env_steps / wall if wall > 0 else 0.0, "iterations": int(solution.iterations),
         "backups": int(solution.backups), "n_states": int(world.mdp.n_states), "gamma": gamma,
     }

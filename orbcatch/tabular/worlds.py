@@ -80,7 +80,7 @@ def build_gridworld_large(gamma: float, rows: int = 100, cols: int = 100, slip: 
 def build_cliff_walking(gamma: float, is_slippery: bool = False, max_steps: int = 500) -> World:
     """Gymnasium's CliffWalking-v1 (Sutton & Barto Example 6.6); actions 0 UP, 1 RIGHT, 2 DOWN, 3 LEFT."""
     cell_state = np.arange(48).reshape(4, 12)
-    labels = {(3, c): "cliff" for c in range(1, 11)} | {(3, 0): "S", (3, 11): "G"}
+    labels = {(3, c): "cliff" for c in range(1, 11)} | {(3, 11): "G"}
     layout = GridLayout(cell_state, ("↑", "→", "↓", "←"), labels)
     return _gym_world("cliff_walking", "CliffWalking-v1", gamma, max_steps, layout, is_slippery=is_slippery)
 
