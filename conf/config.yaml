@@ -15,6 +15,7 @@ seed: 0
 total_steps: 60000        # env steps (agent steps, after frame skip), all envs together
 device: auto              # auto (CUDA when present) | cpu | cuda | cuda:1 ...
 resume: null              # a run directory or checkpoint file to continue
+run_dir: null             # null: Hydra's run dir (outputs/...); set it to write elsewhere
 num_envs: 1               # parallel envs (Gymnasium SyncVectorEnv)
 torch_threads: 0          # 0: torch's default (all cores); set 1 for parallel sweep jobs
 progress: true            # live progress bar (step, SPS, game score, epsilon)

@@ -20,10 +20,14 @@ from orbcatch.replay import ReplayMemory
 from orbcatch.wrappers import make_env
 
 
+def _plain(node: Any) -> dict[str, Any]:
+    return OmegaConf.to_container(node, resolve=True) if node else {}
+
+
 def env_kwargs(cfg: DictConfig) -> dict[str, Any]:
     """The env's keyword arguments; OrbCatch also gets the reward shaping terms and gamma."""
-    kwargs = OmegaConf.to_container(cfg.env.get("kwargs") or {}, resolve=True)
-    terms = OmegaConf.to_container(cfg.reward.get("terms") or {}, resolve=True) if "reward" in cfg else {}
+    kwargs = _plain(cfg.env.get("kwargs"))
+    terms = _plain(cfg.reward.get("terms")) if "reward" in cfg else {}
     if cfg.env.get("family") == "orbcatch":
         kwargs["shaping"] = terms
         kwargs["gamma"] = float(cfg.agent.get("gamma", 0.99))

@@ -1,7 +1,7 @@
 # @package _global_
 # CartPole-v1 from its state vector (any Gymnasium id works the same way: change env.id).
-# Package _global_ so that it can bring DQN defaults tuned for CartPole (CleanRL's, with a
-# shorter schedule); anything on the command line still wins.
+# Package _global_ so that it brings DQN defaults tuned for CartPole (those of the
+# rl-baselines3-zoo: bulk updates, frequent target syncs); the command line still wins.
 defaults:
   - override /model: mlp
   - override /preprocess: none
@@ -15,16 +15,19 @@ env:
   threshold: 475  # steps_to_threshold: the first evaluation whose mean return reaches this
 
 agent:
-  lr: 2.5e-4
-  buffer_size: 50000
+  lr: 2.3e-3
+  batch_size: 64
+  buffer_size: 100000
   learning_starts: 1000
-  batch_size: 128
-  train_freq: 1
-  gradient_steps: 1
-  target_update_interval: 500
-  exploration_fraction: 0.2
-  final_epsilon: 0.05
+  train_freq: 256
+  gradient_steps: 128
+  target_update_interval: 10
+  exploration_fraction: 0.16
+  final_epsilon: 0.04
   max_grad_norm: 10.0
+
+model:
+  hidden_sizes: [256, 256]
 
 total_steps: 50000
 eval:

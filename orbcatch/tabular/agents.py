@@ -59,10 +59,10 @@ def value_iteration(world: World, rng: np.random.Generator, *, gamma: float = 0.
 
 def policy_iteration(world: World, rng: np.random.Generator, *, gamma: float = 0.99, theta: float = 1e-6,
                      form: str = "vectorised", exact: bool = True) -> Solution:
-    mdp = _dense(world, form)
     if form == "vectorised":
+        mdp = world.mdp if not exact else _dense(world, form)  # sparse worlds: iterative evaluation
         return _from_dp(dp_vectorised.policy_iteration_vectorised(mdp, exact=exact, theta=theta))
-    return _from_dp(dp.policy_iteration(mdp, theta))
+    return _from_dp(dp.policy_iteration(_dense(world, form), theta))
 
 
 def policy_evaluation(world: World, rng: np.random.Generator, *, gamma: float = 1.0, theta: float = 1e-6,

@@ -63,11 +63,12 @@ def policy_evaluation_exact(mdp: MDP, policy: np.ndarray) -> np.ndarray:
     return V
 
 
-def policy_iteration_vectorised(mdp: MDP, *, exact: bool = True, theta: float = 1e-8,
+def policy_iteration_vectorised(mdp: AnyMDP, *, exact: bool = True, theta: float = 1e-8,
                                 policy: np.ndarray | None = None, max_iterations: int = 1000) -> DPResult:
     """Slide 002's policy iteration: 'Solve V := V^pi', then ``pi(s) := argmax_a ...``, until no change.
 
-    With ``exact=True`` the evaluation is the linear solve; otherwise synchronous sweeps. A policy
+    With ``exact=True`` the evaluation is the linear solve (dense MDPs only); otherwise synchronous
+    sweeps, which also run on a :class:`SparseMDP`. A policy
     only changes where an action is better by more than 1e-12, so ties cannot cycle.
     """
     policy = np.zeros(mdp.n_states, dtype=np.int64) if policy is None else np.asarray(policy).copy()

@@ -62,7 +62,7 @@ def _check_fields(group: str, params: dict[str, Any], fn: Any, what: str) -> Non
             if not ok:
                 interval = f"{'[' if lo_in else '('}{lo}, {hi}{']' if hi_in else ')'}"
                 raise ValueError(f"{group}.{key} = {value!r}: must lie in {interval}")
-        if key in CHOICES and value not in CHOICES[key]:
+        if key in CHOICES and (isinstance(value, str) or key != "start") and value not in CHOICES[key]:
             raise ValueError(f"{group}.{key} = {value!r}: allowed values are {', '.join(CHOICES[key])}")
         if key in POSITIVE_INTS and (not isinstance(value, int) or isinstance(value, bool) or value < 1):
             raise ValueError(f"{group}.{key} = {value!r}: must be a positive integer")
@@ -166,6 +166,8 @@ def run_tabular(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
     print(f"greedy policy: return {summary['return_mean']:.3f} +- {summary['return_std']:.3f} over "
           f"{eval_episodes} episodes; {summary['iterations']} iterations in {wall:.3f} s")
 
+    if world.after_run is not None:
+        world.after_run(solution.policy, run_dir)
     fig = heatmap_figure(solution.values, world.layout, solution.policy, title, terminal)
     fig.savefig(run_dir / "values.png", dpi=100)  # before TensorBoard's add_figure closes it
     _log_tensorboard(run_dir, solution, summary, fig, {"agent": agent, "env": world_name, "seed": seed,

@@ -10,11 +10,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
+from orbcatch.tabular.arm import Arm, arm_mdp, follow, render_motion
 from orbcatch.tabular.env import make_env
 from orbcatch.tabular.gridworlds import GridLayout, gridworld_4x3, gridworld_4x4, q_learning_gridworld
 from orbcatch.tabular.large import large_gridworld
@@ -29,6 +31,7 @@ class World:
     mdp: MDP | SparseMDP
     layout: GridLayout
     make_env: Callable[[bool], gym.Env]  # make_env(train) -> env; train=True may shape the reward
+    after_run: Callable[[np.ndarray, Path], None] | None = None  # e.g. render the arm's motion
 
 
 def _mdp_world(name: str, mdp: MDP | SparseMDP, layout: GridLayout, max_steps: int,
@@ -117,6 +120,20 @@ def build_explicit(gamma: float, P: Any, R: Any, terminal: Any = None, start: An
     return _mdp_world("explicit", mdp, GridLayout(np.arange(mdp.n_states)[None, :]), max_steps)
 
 
+def build_arm_2joint(gamma: float, n: int = 36, start: Any = (1, 18), goal: Any = (34, 18),
+                     max_steps: int = 1000) -> World:
+    """Deck 000's 2-joint arm in its discretised configuration space; writes ``motion.png``."""
+    arm = Arm(n=n)
+    mdp, layout = arm_mdp(arm, tuple(start), tuple(goal), gamma)
+
+    def after_run(policy: np.ndarray, run_dir: Path) -> None:
+        render_motion(arm, follow(mdp, policy, mdp.info["start"], max_steps), str(run_dir / "motion.png"))
+
+    world = _mdp_world("arm_2joint", mdp, layout, max_steps)
+    world.after_run = after_run
+    return world
+
+
 WORLDS: dict[str, Callable[..., World]] = {
     "gridworld_4x4": build_gridworld_4x4,
     "gridworld_4x3": build_gridworld_4x3,
@@ -126,4 +143,5 @@ WORLDS: dict[str, Callable[..., World]] = {
     "frozen_lake": build_frozen_lake,
     "taxi": build_taxi,
     "explicit": build_explicit,
+    "arm_2joint": build_arm_2joint,
 }

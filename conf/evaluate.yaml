@@ -1,0 +1,16 @@
+# python evaluate.py checkpoint=<checkpoint file or run dir> [episodes=N] [seed=S] [video=false]
+checkpoint: ???         # a .pt file, or a run directory (uses checkpoints/<which>.pt)
+which: best             # best | last, for a run directory
+episodes: 10
+seed: 1000000           # the training run's evaluation seeds by default
+epsilon: 0.0
+video: true
+device: auto
+out: null               # output folder (default: the checkpoint's run directory)
+
+hydra:
+  run:
+    dir: ${oc.select:out,outputs/eval}/.hydra_eval
+  output_subdir: null
+  job:
+    chdir: false

@@ -1,0 +1,106 @@
+"""DQN: TD targets against hand computations, masks, target sync, epsilon schedule."""
+
+import numpy as np
+import pytest
+import torch
+
+from orbcatch.agents.dqn import DQNAgent, td_target
+from orbcatch.loop import linear_schedule
+from orbcatch.networks import mlp, nature_cnn, small_cnn
+from orbcatch.replay import ReplayBatch
+
+
+def test_td_target_plain_dqn():
+    # y = r + gamma * (1 - done) * max_a' Q_target(s', a')
+    next_q = torch.tensor([[1.0, 5.0, 2.0], [3.0, 0.0, -1.0]])
+    y = td_target(torch.tensor([1.0, -1.0]), torch.tensor([0.0, 0.0]), torch.tensor([0.9, 0.9]), next_q)
+    assert y.tolist() == pytest.approx([1 + 0.9 * 5, -1 + 0.9 * 3])
+
+
+def test_td_target_double_dqn_evaluates_the_online_argmax_with_the_target_net():
+    next_q_target = torch.tensor([[1.0, 5.0, 2.0]])
+    next_q_online = torch.tensor([[0.0, 1.0, 9.0]])  # online picks action 2
+    y = td_target(torch.tensor([0.5]), torch.tensor([0.0]), torch.tensor([0.99]), next_q_target, next_q_online)
+    assert y.item() == pytest.approx(0.5 + 0.99 * 2.0)
+
+
+def test_td_target_n_step_uses_gamma_to_the_m():
+    # a 3-step return G = 1 + 0.9 * 0 + 0.81 * 2 = 2.62, bootstrap with 0.9^3
+    y = td_target(torch.tensor([2.62]), torch.tensor([0.0]), torch.tensor([0.9**3]), torch.tensor([[4.0, 1.0]]))
+    assert y.item() == pytest.approx(2.62 + 0.729 * 4.0)
+
+
+def test_terminated_cuts_the_bootstrap_truncated_does_not():
+    next_q = torch.tensor([[10.0, 0.0], [10.0, 0.0]])
+    dones = torch.tensor([1.0, 0.0])  # the memory stores dones = terminated only
+    y = td_target(torch.tensor([1.0, 1.0]), dones, torch.tensor([0.5, 0.5]), next_q)
+    assert y.tolist() == [1.0, 6.0]
+
+
+def test_epsilon_schedule_table():
+    table = [linear_schedule(1.0, 0.05, 1000, t) for t in (0, 250, 500, 1000, 5000)]
+    assert table == pytest.approx([1.0, 0.7625, 0.525, 0.05, 0.05])
+
+
+def _batch(n=8, obs_dim=4, seed=0):
+    rng = np.random.default_rng(seed)
+    return ReplayBatch(rng.normal(size=(n, obs_dim)).astype(np.float32), rng.integers(0, 2, n),
+                       rng.normal(size=n).astype(np.float32), rng.normal(size=(n, obs_dim)).astype(np.float32),
+                       np.zeros(n, np.float32), np.full(n, 0.99, np.float32), np.ones(n, np.float32), np.arange(n))
+
+
+def _flat(net):
+    return torch.cat([p.detach().flatten() for p in net.parameters()])
+
+
+def test_target_network_fixed_between_syncs_and_equal_after():
+    torch.manual_seed(0)
+    agent = DQNAgent(mlp((4,), 2), 2, lr=1e-2)
+    assert agent.target_lag() == 0.0
+    before = _flat(agent.target_network).clone()
+    for _ in range(3):
+        agent.update(_batch())
+    assert torch.equal(_flat(agent.target_network), before)  # theta^- kept fixed
+    assert agent.target_lag() > 0
+    agent.sync_target()
+    assert agent.target_lag() == 0.0
+
+
+def test_polyak_sync_moves_tau_of_the_way():
+    torch.manual_seed(0)
+    agent = DQNAgent(mlp((4,), 2), 2, lr=1e-2, tau=0.25)
+    agent.update(_batch())
+    online, target = _flat(agent.q_network), _flat(agent.target_network)
+    agent.sync_target()
+    torch.testing.assert_close(_flat(agent.target_network), target + 0.25 * (online - target))
+
+
+def test_update_reduces_the_loss_on_a_fixed_batch():
+    torch.manual_seed(0)
+    agent = DQNAgent(mlp((4,), 2), 2, lr=1e-2, loss="mse")
+    batch = _batch(32)
+    losses = [float(agent.update(batch)["td_loss"]) for _ in range(200)]
+    assert losses[-1] < 0.1 * losses[0]
+
+
+def test_greedy_and_random_actions():
+    agent = DQNAgent(mlp((4,), 3), 3, seed=0)
+    obs = np.random.default_rng(0).normal(size=(64, 4)).astype(np.float32)
+    np.testing.assert_array_equal(agent.act(obs, 0.0), agent.q_values(obs).argmax(1))
+    random_actions = agent.act(obs, 1.0)
+    assert set(random_actions.tolist()) == {0, 1, 2}
+
+
+@pytest.mark.parametrize("factory, shape", [(nature_cnn, (4, 84, 84)), (small_cnn, (4, 84, 84)),
+                                            (small_cnn, (64, 64, 3)), (mlp, (40,))])
+@pytest.mark.parametrize("dueling", [False, True])
+def test_networks_map_uint8_batches_to_q_values(factory, shape, dueling):
+    net = factory(shape, 3, dueling=dueling)
+    dtype = torch.float32 if len(shape) == 1 else torch.uint8
+    x = torch.zeros((5, *shape), dtype=dtype)
+    assert net(x).shape == (5, 3)
+
+
+def test_bad_agent_options_are_refused():
+    with pytest.raises(ValueError, match="unknown agent.loss 'l1'; allowed: \\['huber', 'mse'\\]"):
+        DQNAgent(mlp((4,), 2), 2, loss="l1")

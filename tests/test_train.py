@@ -1,0 +1,177 @@
+"""train(cfg) end to end: every config group composes, tiny runs, resume, determinism, bad input."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+from hydra.errors import MissingConfigException
+from omegaconf import open_dict
+
+from orbcatch import builders
+from orbcatch.checkpoint import CheckpointError, load_checkpoint
+from orbcatch.config_checks import ConfigError
+from orbcatch.run import TrainingDiverged
+from orbcatch.training import train
+
+ROOT = Path(__file__).resolve().parents[1]
+CONF = ROOT / "conf"
+TINY_CARTPOLE = ["env=cartpole", "total_steps=600", "agent.learning_starts=100", "agent.train_freq=4",
+                 "agent.gradient_steps=1", "agent.buffer_size=1000", "eval.every_steps=300", "eval.episodes=2",
+                 "checkpoint.every_steps=300", "progress=false", "eval.video=false", "torch_threads=1"]
+
+
+def compose_cfg(overrides, run_dir: Path | None = None):
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("config", overrides=list(overrides))
+    if run_dir is not None:
+        with open_dict(cfg):
+            cfg.run_dir = str(run_dir)
+    return cfg
+
+
+def options(group: str) -> list[str]:
+    return sorted(p.stem for p in (CONF / group).glob("*.yaml"))
+
+
+@pytest.mark.parametrize("model", options("model"))
+def test_every_model_composes_and_instantiates(model):
+    env = "env=cartpole" if "mlp" in model else "env=level1"
+    cfg = compose_cfg([env, f"model={model}"])
+    net = builders.q_network(cfg, (4,) if "mlp" in model else (4, 84, 84), 3)
+    assert sum(p.numel() for p in net.parameters()) > 1000
+
+
+@pytest.mark.parametrize("env", [e for e in options("env") if e.startswith("level") or e == "cartpole"])
+@pytest.mark.parametrize("preprocess", options("preprocess"))
+def test_every_env_and_preprocess_builds(env, preprocess):
+    cfg = compose_cfg([f"env={env}", f"preprocess={preprocess}"])
+    e = builders.env_factory(cfg)()
+    obs, _ = e.reset(seed=0)
+    assert e.observation_space.contains(obs)
+
+
+@pytest.mark.parametrize("reward", options("reward"))
+def test_every_reward_composes(reward):
+    cfg = compose_cfg([f"reward={reward}"])
+    kwargs = builders.env_kwargs(cfg)
+    assert set(kwargs["shaping"]) == set(cfg.reward.terms)
+
+
+@pytest.mark.parametrize("agent", options("agent"))
+def test_every_agent_composes(agent):
+    cfg = compose_cfg([f"agent={agent}"])
+    assert cfg.agent.family in ("online", "tabular", "nfq", "sb3")
+
+
+def test_unknown_group_value_is_refused():
+    with pytest.raises(MissingConfigException, match="Could not find 'env/level9'"):
+        compose_cfg(["env=level9"])
+
+
+def test_tiny_run_writes_a_complete_run_directory(tmp_path):
+    score = train(compose_cfg(TINY_CARTPOLE + ["eval.video=true"], tmp_path))
+    result = json.loads((tmp_path / "eval.json").read_text())
+    assert score == result["return_mean"]
+    for key in ("episodes", "return_mean", "return_std", "env_steps", "wall_seconds", "sps"):
+        assert key in result
+    assert result["env_steps"] == 600 and result["episodes"] == 2 and result["sps"] > 0
+    assert [h["step"] for h in result["history"]] == [300, 600, 600]
+    assert (tmp_path / "checkpoints" / "last.pt").is_file() and (tmp_path / "checkpoints" / "best.pt").is_file()
+    assert (tmp_path / "eval.gif").stat().st_size > 1000
+    events = list((tmp_path / "tb").glob("events.out.tfevents.*"))
+    assert events
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    acc = EventAccumulator(str(tmp_path / "tb"), size_guidance={"scalars": 0, "images": 0})
+    acc.Reload()
+    tags = acc.Tags()
+    assert {"charts/episodic_game_score", "charts/episodic_length", "losses/td_loss", "eval/return_mean"} <= set(tags["scalars"])
+    assert "eval/video" in tags["images"]
+
+
+def test_resume_continues_the_same_run(tmp_path):
+    train(compose_cfg(TINY_CARTPOLE, tmp_path))
+    first = load_checkpoint(tmp_path)
+    assert first["global_step"] == 600
+    train(compose_cfg(TINY_CARTPOLE + [f"resume={tmp_path}", "total_steps=900"]))
+    resumed = load_checkpoint(tmp_path)
+    assert resumed["global_step"] == 900
+    assert resumed["agent"]["updates"] > first["agent"]["updates"]
+    result = json.loads((tmp_path / "eval.json").read_text())
+    assert result["env_steps"] == 900 and result["history"][0]["step"] == 300
+
+
+def test_two_runs_with_the_same_seed_are_identical(tmp_path):
+    results = []
+    for name in ("a", "b"):
+        train(compose_cfg(TINY_CARTPOLE, tmp_path / name))
+        state = load_checkpoint(tmp_path / name)
+        results.append((json.loads((tmp_path / name / "eval.json").read_text())["scores"],
+                        state["agent"]["q_network"]))
+    assert results[0][0] == results[1][0]
+    for key, value in results[0][1].items():
+        assert value.equal(results[1][1][key])
+
+
+@pytest.mark.parametrize("override, match", [
+    ("agent.lr=-0.001", "agent.lr = -0.001 is out of range; allowed: > 0"),
+    ("agent.batch_size=5000", "agent.batch_size = 5000 is larger than agent.buffer_size = 1000"),
+    ("agent.gamma=1.5", "agent.gamma = 1.5 is out of range"),
+    ("total_steps=0", "total_steps = 0 is out of range"),
+    ("device=tpu", "device = 'tpu' is unknown"),
+])
+def test_bad_values_are_refused_before_training(tmp_path, override, match):
+    with pytest.raises((ConfigError, ValueError), match=match):
+        train(compose_cfg(TINY_CARTPOLE + [override], tmp_path))
+    assert not (tmp_path / "eval.json").exists() and not (tmp_path / "checkpoints").exists()
+
+
+def test_replay_memory_larger_than_ram_is_refused(tmp_path):
+    with pytest.raises(MemoryError, match="allowed: a smaller agent.buffer_size"):
+        train(compose_cfg(["env=level1", "agent.buffer_size=100000000", "progress=false"], tmp_path))
+    assert not (tmp_path / "checkpoints").exists()
+
+
+def test_missing_and_corrupt_checkpoints(tmp_path):
+    with pytest.raises(CheckpointError, match="does not exist"):
+        train(compose_cfg(TINY_CARTPOLE + [f"resume={tmp_path / 'nope'}"]))
+    bad = tmp_path / "bad.pt"
+    bad.write_bytes(b"not a checkpoint")
+    with pytest.raises(CheckpointError, match="corrupt or unreadable"):
+        train(compose_cfg(TINY_CARTPOLE + [f"resume={bad}"]))
+
+
+def test_a_loss_that_explodes_stops_the_run_and_keeps_the_last_good_checkpoint(tmp_path):
+    overrides = TINY_CARTPOLE + ["model._target_=tests.plugins.broken_nets.ExplodingQNetwork",
+                                 "agent.learning_starts=400", "checkpoint.every_steps=200", "agent.max_grad_norm=null"]
+    with pytest.raises(TrainingDiverged, match="the TD loss became"):
+        train(compose_cfg(overrides, tmp_path))
+    assert load_checkpoint(tmp_path)["global_step"] == 400  # saved before the first update
+    assert not (tmp_path / "eval.json").exists()
+
+
+def run_cli(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, *args], cwd=cwd, capture_output=True, text=True, timeout=300)
+
+
+def test_cli_errors_are_one_line_with_a_nonzero_exit(tmp_path):
+    bad = run_cli("train.py", "agent.lr=-1", f"run_dir={tmp_path}", "hydra.run.dir=" + str(tmp_path / "h"))
+    assert bad.returncode == 2
+    assert bad.stderr.strip() == "error: agent.lr = -1 is out of range; allowed: > 0"
+    missing = run_cli("evaluate.py", f"checkpoint={tmp_path / 'none.pt'}", f"out={tmp_path}")
+    assert missing.returncode == 2 and missing.stderr.strip().startswith("error: checkpoint")
+    assert len(missing.stderr.strip().splitlines()) == 1
+
+
+def test_evaluate_py_prints_the_table_and_writes_json(tmp_path):
+    train(compose_cfg(TINY_CARTPOLE, tmp_path))
+    done = run_cli("evaluate.py", f"checkpoint={tmp_path}", "episodes=3", "video=false")
+    assert done.returncode == 0, done.stderr
+    assert "| episodes | mean | std | min | max | catch rate |" in done.stdout
+    result = json.loads((tmp_path / "eval_best.json").read_text())
+    assert result["episodes"] == 3 and len(result["scores"]) == 3
