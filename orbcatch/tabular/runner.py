@@ -149,7 +149,8 @@ def run_tabular(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
         **{k: v for k, v in evaluation.items() if k not in ("scores",)},
         "env_steps": int(env_steps), "wall_seconds": wall,
         "sps": env_steps / wall if wall > 0 else 0.0, "iterations": int(solution.iterations),
-        "backups": int(solution.backups), "n_states": int(world.mdp.n_states), "gamma": gamma,
+        "backups": int(solution.backups), "backups_per_second": solution.backups / wall if wall > 0 else 0.0,
+        "n_states": int(world.mdp.n_states), "gamma": gamma,
     }
     if solution.learning is not None:
         recent = solution.learning.episode_returns[-100:]
