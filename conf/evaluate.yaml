@@ -10,7 +10,7 @@ out: null               # output folder (default: the checkpoint's run directory
 
 hydra:
   run:
-    dir: ${oc.select:out,outputs/eval}/.hydra_eval
+    dir: outputs/eval/${now:%Y-%m-%d_%H-%M-%S}
   output_subdir: null
   job:
     chdir: false

@@ -121,7 +121,8 @@ class Run:
     def maybe_evaluate(self, agent: Any, step: int, memory: Any | None = None) -> None:
         if step >= self.next_eval:
             self.next_eval += self.cfg.eval.every_steps
-            self.evaluate(agent, step)
+            if step < self.cfg.total_steps:  # the final evaluation is finish()'s
+                self.evaluate(agent, step)
         if step >= self.next_ckpt:
             self.next_ckpt += self.cfg.checkpoint.every_steps
             self.save(agent, step, memory, "last.pt")

@@ -80,7 +80,7 @@ def test_tiny_run_writes_a_complete_run_directory(tmp_path):
     for key in ("episodes", "return_mean", "return_std", "env_steps", "wall_seconds", "sps"):
         assert key in result
     assert result["env_steps"] == 600 and result["episodes"] == 2 and result["sps"] > 0
-    assert [h["step"] for h in result["history"]] == [300, 600, 600]
+    assert [h["step"] for h in result["history"]] == [300, 600]
     assert (tmp_path / "checkpoints" / "last.pt").is_file() and (tmp_path / "checkpoints" / "best.pt").is_file()
     assert (tmp_path / "eval.gif").stat().st_size > 1000
     events = list((tmp_path / "tb").glob("events.out.tfevents.*"))
