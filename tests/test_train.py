@@ -175,3 +175,19 @@ def test_evaluate_py_prints_the_table_and_writes_json(tmp_path):
     assert "| episodes | mean | std | min | max | catch rate |" in done.stdout
     result = json.loads((tmp_path / "eval_best.json").read_text())
     assert result["episodes"] == 3 and len(result["scores"]) == 3
+
+
+def test_vector_envs_store_final_observations_and_count_steps(tmp_path):
+    train(compose_cfg(TINY_CARTPOLE + ["num_envs=3", "total_steps=900"], tmp_path))
+    result = json.loads((tmp_path / "eval.json").read_text())
+    assert result["env_steps"] == 900 and result["episodes_trained"] >= 20
+
+
+def test_pixel_level1_tiny_run_with_frame_stacks(tmp_path):
+    overrides = ["env=level1", "total_steps=300", "agent.learning_starts=100", "agent.buffer_size=500",
+                 "eval.every_steps=0", "eval.episodes=1", "checkpoint.every_steps=0", "progress=false",
+                 "torch_threads=1", "env.max_episode_steps=100", "preprocess=gray64_stack4"]
+    train(compose_cfg(overrides, tmp_path))
+    result = json.loads((tmp_path / "eval.json").read_text())
+    assert result["env_steps"] == 300 and 0.0 <= result["catch_rate"] <= 1.0
+    assert (tmp_path / "eval.gif").is_file()
