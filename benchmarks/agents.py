@@ -1,0 +1,168 @@
+"""The agent benchmark: {dqn, sb3_dqn, nfq} x seeds on one env, equal env-step budgets.
+
+    python -m benchmarks.agents --env cartpole --seeds 0 1 2          # the full CartPole run
+    python -m benchmarks.agents --env level1_pixels --agents dqn sb3_dqn
+    python -m benchmarks.agents --quick                              # a few minutes, all artefacts
+
+Every job runs in its own process (``benchmarks/job.py``: its own peak RSS) with
+``torch_threads=1``; the agents of one seed run one after the other (seed-major order), so
+a slow spell of a shared machine hits every agent alike.  Writes into ``--out``:
+
+* ``results.csv`` -- a row per run (``COLUMNS``);
+* ``results.md``  -- median [min, max] over seeds per agent, the speed ratios, the machine;
+* ``curves.png``  -- evaluation score vs env steps and vs training wall-clock (mean, 95% interval);
+* ``nfq_fit.png`` / ``nfq_fit.csv`` -- NFQ's seconds per fitting iteration vs pattern-set size.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+from datetime import datetime
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from orbcatch import report
+
+ROOT = Path(__file__).resolve().parents[1]
+COLUMNS = ("agent", "env", "seed", "env_steps", "wall_seconds", "sps", "updates_per_s", "final_return_mean",
+           "steps_to_threshold", "episodes_to_threshold", "episodes_trained", "peak_rss_mb",
+           "replay_bytes_per_transition", "train_seconds", "eval_seconds", "updates")
+METRICS = ("sps", "updates_per_s", "final_return_mean", "steps_to_threshold", "episodes_to_threshold",
+           "wall_seconds", "peak_rss_mb", "replay_bytes_per_transition")
+COMMON = ["progress=false", "torch_threads=1", "eval.video=false", "checkpoint.every_steps=0"]
+# env presets: the overrides of every agent, the per-agent extras, the full budget
+ENVS: dict[str, dict[str, Any]] = {
+    "cartpole": {"overrides": ["env=cartpole", "eval.every_steps=2500"], "steps": 50000,
+                 "nfq": ["agent.hidden_sizes=[64,64]", "agent.growth=0.1"]},
+    "level1_pixels": {"overrides": ["env=level1", "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
+                      "nfq": ["agent.epochs=20", "agent.growth=0.5", "agent.chunk=2048"]},
+    "level1_state": {"overrides": ["env=level1", "env.kwargs.obs_type=state", "model=mlp", "preprocess=none",
+                                   "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
+                     "nfq": ["agent.hidden_sizes=[64,64]", "agent.growth=0.2"]},
+}
+QUICK = {"steps": 1500, "seeds": [0, 1], "extra": ["eval.every_steps=500", "eval.episodes=2"],
+         "online": ["agent.learning_starts=200", "agent.buffer_size=2000"], "nfq": ["agent.epochs=20"]}
+
+
+def machine() -> str:
+    cpu = platform.processor() or platform.machine()
+    try:
+        cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    return (f"{cpu}, {os.cpu_count()} logical cores, {platform.system()} {platform.release()}, Python "
+            f"{platform.python_version()}, torch {torch.__version__}; load average at the end {load}; torch_threads=1")
+
+
+def job_overrides(env: str, agent: str, seed: int, steps: int, quick: bool) -> list[str]:
+    preset = ENVS[env]
+    extra = preset.get("nfq", []) if agent == "nfq" else []
+    if quick:
+        extra = extra + QUICK["extra"] + QUICK["nfq" if agent == "nfq" else "online"]
+    return [f"agent={agent}", *preset["overrides"], *COMMON, f"seed={seed}", f"total_steps={steps}", *extra]
+
+
+def run_job(out: Path, env: str, agent: str, seed: int, steps: int, quick: bool) -> dict[str, Any]:
+    run_dir = out / "runs" / f"{env}_{agent}_seed{seed}"
+    job_json = run_dir.with_suffix(".json")
+    run_dir.parent.mkdir(parents=True, exist_ok=True)
+    cmd = [sys.executable, "-m", "benchmarks.job", str(job_json), str(run_dir),
+           *job_overrides(env, agent, seed, steps, quick)]
+    start = time.perf_counter()
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"benchmark job {agent} seed {seed} failed:\n{done.stderr[-3000:]}")
+    result = json.loads(job_json.read_text())
+    print(f"  {agent:8s} seed {seed}: {result['env_steps']} steps, {result['train_seconds']:.0f} s training "
+          f"+ {result['eval_seconds']:.0f} s eval, score {result['return_mean']:.1f}, "
+          f"threshold at {result['steps_to_threshold']} ({time.perf_counter() - start:.0f} s)", flush=True)
+    return result
+
+
+def row(result: dict[str, Any], env: str) -> dict[str, Any]:
+    train_s = max(result["train_seconds"], 1e-9)
+    return {"agent": result["agent"], "env": env, "seed": result["seed"], "env_steps": result["env_steps"],
+            "wall_seconds": round(result["wall_seconds"], 2), "sps": round(result["env_steps"] / train_s, 1),
+            "updates_per_s": round(result["updates"] / train_s, 1), "final_return_mean": result["return_mean"],
+            "steps_to_threshold": result["steps_to_threshold"], "episodes_to_threshold": episodes_to_threshold(result),
+            "episodes_trained": result["episodes_trained"], "peak_rss_mb": round(result["peak_rss_mb"], 1),
+            "replay_bytes_per_transition": round(result["replay_bytes_per_transition"], 1),
+            "train_seconds": round(train_s, 2), "eval_seconds": round(result["eval_seconds"], 2),
+            "updates": result["updates"]}
+
+
+def episodes_to_threshold(result: dict[str, Any]) -> int | None:
+    """Training episodes finished when the threshold was first reached (NFQ logs them per fit)."""
+    reached = result.get("steps_to_threshold")
+    log = result.get("fit_log") or []
+    if reached is None or not log:
+        return None
+    return max((e["episodes"] for e in log if e["env_steps"] <= reached), default=None)
+
+
+def ratios(rows: list[dict[str, Any]]) -> list[str]:
+    """Our DQN's speed over SB3 DQN's, seed by seed (same machine, adjacent in time)."""
+    by = {(r["agent"], r["seed"]): r for r in rows}
+    lines = []
+    for seed in sorted({r["seed"] for r in rows}):
+        ours, theirs = by.get(("dqn", seed)), by.get(("sb3_dqn", seed))
+        if ours and theirs:
+            lines.append(f"seed {seed}: dqn / sb3_dqn env steps per second = {ours['sps'] / theirs['sps']:.2f}x "
+                         f"({ours['sps']:.0f} vs {theirs['sps']:.0f}); score {ours['final_return_mean']:.1f} vs "
+                         f"{theirs['final_return_mean']:.1f}")
+    return lines
+
+
+def write_report(out: Path, env: str, rows: list[dict[str, Any]], results: list[dict[str, Any]], command: str) -> None:
+    report.write_csv(rows, out / "results.csv", COLUMNS)
+    agg = report.aggregate(rows, ("env", "agent"), METRICS)
+    text = [f"# Agent benchmark: {env}", "", f"`{command}`", "", f"{datetime.now():%Y-%m-%d %H:%M}. Machine: {machine()}.",
+            "", "Median [min, max] over seeds. sps and updates_per_s count training time only (the shared "
+            "evaluation protocol is timed and left out); `(k/n)`: k of n seeds have a value (reached the threshold).",
+            "", report.markdown_table(agg, ("env", "agent"), METRICS), "", "Speed ratios:", ""]
+    text += [f"* {line}" for line in ratios(rows)] or ["* (needs dqn and sb3_dqn)"]
+    (out / "results.md").write_text("\n".join(text) + "\n")
+    report.plot_curves(results, out / "curves.png", title=f"{env}: greedy evaluation, mean and 95% interval over seeds")
+    fits = [r for r in results if r.get("fit_log")]
+    report.plot_fit_cost([(f"seed {r['seed']}", r["fit_log"]) for r in fits], out / "nfq_fit.png")
+    report.write_csv([{"seed": r["seed"], **f} for r in fits for f in r["fit_log"]], out / "nfq_fit.csv",
+                     ("seed", "iteration", "env_steps", "patterns", "fit_seconds"))
+
+
+def main(argv: list[str] | None = None) -> Path:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--env", choices=sorted(ENVS), default="cartpole")
+    parser.add_argument("--agents", nargs="+", default=["dqn", "sb3_dqn", "nfq"], choices=["dqn", "sb3_dqn", "nfq"])
+    parser.add_argument("--seeds", nargs="+", type=int, default=None)
+    parser.add_argument("--steps", type=int, default=None, help="env steps per run (default: the preset's)")
+    parser.add_argument("--quick", action="store_true", help=f"{QUICK['steps']} steps, 2 seeds: a smoke run")
+    parser.add_argument("--out", type=Path, default=None)
+    args = parser.parse_args(argv)
+    steps = args.steps or (QUICK["steps"] if args.quick else ENVS[args.env]["steps"])
+    seeds = args.seeds or (QUICK["seeds"] if args.quick else [0, 1, 2])
+    out = args.out or ROOT / "outputs" / "benchmark" / f"{datetime.now():%Y-%m-%d_%H-%M-%S}_{args.env}"
+    out.mkdir(parents=True, exist_ok=True)
+    command = "python -m benchmarks.agents " + " ".join(argv if argv is not None else sys.argv[1:])
+    print(f"benchmark {args.env}: {args.agents} x seeds {seeds}, {steps} env steps each -> {out}", flush=True)
+    results, rows = [], []
+    for seed in seeds:  # seed-major: the agents of a comparison run back to back
+        for agent in args.agents:
+            result = run_job(out, args.env, agent, seed, steps, args.quick)
+            results.append(result)
+            rows.append(row(result, args.env))
+            write_report(out, args.env, rows, results, command)  # partial results survive a kill
+    print((out / "results.md").read_text())
+    return out
+
+
+if __name__ == "__main__":
+    main()
