@@ -14,19 +14,18 @@ import sys
 import hydra
 from omegaconf import DictConfig
 
-from orbcatch.training import USER_ERRORS, TrainingDiverged, train
+from orbcatch.training import USER_ERRORS, TrainingDiverged, in_multirun, train
 
 
 @hydra.main(version_base="1.3", config_path="conf", config_name="config")
 def main(cfg: DictConfig) -> float:
     try:
         return train(cfg)
-    except USER_ERRORS as err:
+    except (*USER_ERRORS, TrainingDiverged) as err:
+        if in_multirun():  # let the launcher record this job as failed; the others go on
+            raise
         print(f"error: {err}", file=sys.stderr)
-        sys.exit(2)
-    except TrainingDiverged as err:
-        print(f"error: {err}", file=sys.stderr)
-        sys.exit(3)
+        sys.exit(3 if isinstance(err, TrainingDiverged) else 2)
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@
 defaults:
   - _self_               # first: every group below (and experiment) may override these keys
   - agent: dqn
+  - exploration: epsilon_greedy   # the online agents' policy; exploration._target_=yours
   - model: small_cnn
   - reward: potential
   - preprocess: gray84_stack4
@@ -17,8 +18,16 @@ device: auto              # auto (CUDA when present) | cpu | cuda | cuda:1 ...
 resume: null              # a run directory or checkpoint file to continue
 run_dir: null             # null: Hydra's run dir (outputs/...); set it to write elsewhere
 num_envs: 1               # parallel envs (Gymnasium SyncVectorEnv)
-torch_threads: 0          # 0: torch's default (all cores); set 1 for parallel sweep jobs
+torch_threads: 0          # 0: torch's default (all cores); multirun jobs default to 1
 progress: true            # live progress bar (step, SPS, game score, epsilon)
+skip_finished: true       # a run dir that already holds eval.json is not trained again (sweep resume)
+
+# The assignment's plug-in slots (docs/assignment.md): one `_target_` override each.
+reward:
+  fn: {_target_: null}          # reward.fn._target_=my_reward.my_reward  (Transition -> float)
+preprocess:
+  wrappers:
+    student: {_target_: null}   # preprocess.wrappers.student._target_=my_wrapper.MyWrapper (env -> env)
 
 eval:
   every_steps: 10000      # 0: only at the end
@@ -41,7 +50,7 @@ hydra:
     chdir: false
     config:
       override_dirname:
-        exclude_keys: [seed]
+        exclude_keys: [sweep, +sweep, hydra.sweep.dir, skip_finished]
   job_logging:
     formatters:
       simple:

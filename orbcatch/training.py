@@ -7,6 +7,7 @@ can optimise it.
 
 from __future__ import annotations
 
+import json
 import logging
 from datetime import datetime
 from pathlib import Path
@@ -33,6 +34,19 @@ def current_run_dir(cfg: DictConfig) -> Path:
     if HydraConfig.initialized():
         return Path(HydraConfig.get().runtime.output_dir)
     return Path("outputs") / "manual" / datetime.now().strftime("%Y-%m-%d_%H-%M-%S")
+
+
+def in_multirun() -> bool:
+    from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
+
+    return HydraConfig.initialized() and HydraConfig.get().mode == RunMode.MULTIRUN
+
+
+def finished_result(run_dir: Path) -> dict | None:
+    """The eval.json of a run directory that already finished (a resumed sweep skips it)."""
+    path = run_dir / "eval.json"
+    return json.loads(path.read_text()) if path.is_file() else None
 
 
 def _command_line_keys() -> set[str]:
@@ -70,6 +84,13 @@ def train(cfg: DictConfig) -> float:
 
         return float(run_tabular(cfg, current_run_dir(cfg))["return_mean"])
     run_dir, state = current_run_dir(cfg), None
+    done = finished_result(run_dir) if cfg.get("skip_finished", True) else None
+    if done is not None:
+        log.info("%s already holds eval.json: skipped (skip_finished=false to train again)", run_dir)
+        return float(done["return_mean"])
+    if in_multirun() and not cfg.get("torch_threads"):
+        with open_dict(cfg):  # parallel jobs: one thread each, no oversubscription
+            cfg.torch_threads = 1
     if cfg.get("resume"):
         cfg, run_dir, state = resume_config(cfg)
     check_common(cfg)

@@ -1,0 +1,19 @@
+# @package _global_
+# Question: our DQN, SB3's DQN and NFQ on CartPole-v1 at the same env-step budget.
+# Grid: 3 agents x 3 seeds = 9 runs of 50k env steps. Expected run time on a 2-core CPU: ~30 min.
+# (benchmarks/agents.py measures speed and memory as well; this sweep is for the report.)
+#   python train.py -m +sweep=agents
+defaults:
+  - override /env: cartpole
+
+eval:
+  video: false
+checkpoint:
+  every_steps: 0
+progress: false
+
+hydra:
+  sweeper:
+    params:
+      agent: dqn,sb3_dqn,nfq
+      seed: 0,1,2

@@ -1,0 +1,76 @@
+"""Real Hydra multiruns (joblib and submitit_local), a failing job, a resumed sweep, the report."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from orbcatch.sweep_report import SweepReportError, write_report
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def multirun(sweep_dir: Path, *overrides: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "train.py", "-m", "+sweep=tiny", f"hydra.sweep.dir={sweep_dir}",
+                           *overrides], cwd=ROOT, capture_output=True, text=True, timeout=600)
+
+
+def eval_files(sweep_dir: Path) -> dict[str, dict]:
+    return {p.parent.name: json.loads(p.read_text()) for p in sweep_dir.glob("*/eval.json")}
+
+
+@pytest.mark.parametrize("launcher", ["joblib", "submitit_local"])
+def test_2x2_multirun_and_report_agree_with_the_runs(tmp_path, launcher):
+    done = multirun(tmp_path, f"hydra/launcher={launcher}")
+    assert done.returncode == 0, done.stderr[-2000:]
+    results = eval_files(tmp_path)
+    assert len(results) == 4
+    report = write_report(tmp_path)
+    rows = {r["config"]: r for r in report["rows"]}
+    assert set(rows) == {"agent.lr=0.001", "agent.lr=0.0005"}
+    for lr, row in rows.items():
+        scores = [r["return_mean"] for name, r in results.items() if f"{lr}," in name]
+        assert row["seeds"] == 2 and row["failed"] == 0
+        assert row["score_median"] == pytest.approx(np.median(scores))
+        half = 12.706 * np.std(scores, ddof=1) / np.sqrt(2)  # t_{0.975, 1}
+        assert row["score_ci_high"] == pytest.approx(np.mean(scores) + half)
+    assert report["best"].startswith("+sweep=tiny agent.lr=")
+    for name in ("sweep_report.md", "sweep_report.csv", "sweep_curves.png"):
+        assert (tmp_path / name).stat().st_size > 100
+
+
+def test_a_failing_job_is_reported_and_the_others_kept_then_the_sweep_resumes(tmp_path):
+    done = multirun(tmp_path, "agent.lr=1e-3,-1")
+    assert done.returncode != 0 and "agent.lr = -1 is out of range" in done.stderr
+    results = eval_files(tmp_path)
+    assert len(results) == 2 and all("lr=0.001" in name for name in results)
+    report = write_report(tmp_path)
+    failed = {r["config"]: r["failed"] for r in report["rows"]}
+    assert failed == {"agent.lr=0.001": 0, "agent.lr=-1": 2}
+    assert sorted(report["failed"]) == ["2_agent.lr=-1,seed=0", "3_agent.lr=-1,seed=1"]
+    # resume: the finished jobs are skipped (their eval.json untouched), the fixed ones run
+    before = {p: p.stat().st_mtime_ns for p in tmp_path.glob("*/eval.json")}
+    again = multirun(tmp_path, "agent.lr=1e-3,5e-4")
+    assert again.returncode == 0, again.stderr[-2000:]
+    assert "already holds eval.json: skipped" in again.stdout + again.stderr
+    assert all(p.stat().st_mtime_ns == t for p, t in before.items())
+    assert len(eval_files(tmp_path)) == 4
+
+
+def test_unknown_group_value_in_a_grid_is_refused_before_any_job(tmp_path):
+    done = multirun(tmp_path, "env=cartpole,level9")
+    assert done.returncode != 0 and "Could not find 'env/level9'" in done.stderr
+    assert not list(tmp_path.glob("*/eval.json"))
+
+
+def test_report_of_a_folder_without_runs(tmp_path):
+    with pytest.raises(SweepReportError, match="no runs in"):
+        write_report(tmp_path)
+    cli = subprocess.run([sys.executable, "-m", "orbcatch.sweep_report", str(tmp_path)], cwd=ROOT,
+                         capture_output=True, text=True, timeout=120)
+    assert cli.returncode == 2 and len(cli.stderr.strip().splitlines()) == 1
