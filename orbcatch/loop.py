@@ -56,9 +56,10 @@ def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
         if global_step >= next_update:
             next_update += a.train_freq
             beta = linear_schedule(a.per_beta0, 1.0, cfg.total_steps, global_step)
-            for _ in range(a.gradient_steps):
-                batch = memory.sample(a.batch_size, beta)
-                last = agent.update(batch)
+            burst = 1 if a.prioritized else a.gradient_steps  # PER: priorities change between updates
+            for _ in range(a.gradient_steps // burst):
+                batch = memory.sample(a.batch_size * burst, beta)
+                last = agent.update_many(batch, burst)
                 if not torch.isfinite(last["td_loss"]):
                     raise TrainingDiverged(global_step, float(last["td_loss"]))
                 memory.update_priorities(batch.indices, last["td_errors"].cpu().numpy())

@@ -60,7 +60,9 @@ class DQNAgent:
         self.n_actions, self.gamma, self.loss_name = n_actions, gamma, loss
         self.max_grad_norm, self.double_dqn, self.tau = max_grad_norm, double_dqn, tau
         params = self.q_network.parameters()
-        self.optimizer = (torch.optim.Adam(params, lr=lr, eps=adam_eps) if optimizer == "adam"
+        # fused Adam: one kernel for all parameters instead of ~8 tensor ops per parameter
+        # (the per-parameter loop was ~20% of a CartPole update, cProfile of the loop)
+        self.optimizer = (torch.optim.Adam(params, lr=lr, eps=adam_eps, fused=True) if optimizer == "adam"
                           else torch.optim.RMSprop(params, lr=lr, alpha=0.95, eps=0.01, centered=True))
         self.rng = np.random.default_rng(seed)
         self.updates = 0
@@ -83,16 +85,37 @@ class DQNAgent:
     # --- learning -----------------------------------------------------------------------
     def update(self, batch: ReplayBatch) -> dict[str, Any]:
         """One gradient step on the TD loss; returns the figures to log (and the TD errors)."""
-        dev = self.device
+        return self.update_many(batch, 1)
+
+    def update_many(self, batch: ReplayBatch, n_updates: int) -> dict[str, Any]:
+        """``n_updates`` gradient steps, step k on the k-th of ``n_updates`` equal slices of ``batch``.
+
+        The same as ``n_updates`` calls of ``update`` on the slices: theta^- does not change
+        between them (it is synced by env steps), so Q(s', .; theta^-) of all slices comes from
+        one forward pass -- the burst of ``gradient_steps`` updates of the zoo's CartPole
+        settings then costs one target forward instead of 128.  Returns the last step's figures.
+        """
+        dev, size = self.device, len(batch.actions) // n_updates
         obs = torch.as_tensor(batch.obs, device=dev)
         next_obs = torch.as_tensor(batch.next_obs, device=dev)
         actions = torch.as_tensor(batch.actions, device=dev).unsqueeze(1)
         rewards, dones, discounts, weights = (torch.as_tensor(x, device=dev) for x in
                                               (batch.rewards, batch.dones, batch.discounts, batch.weights))
         with torch.no_grad():
-            next_q_target = self.target_network(next_obs)  # (batch, n_actions)
-            next_q_online = self.q_network(next_obs) if self.double_dqn else None
-            y = td_target(rewards, dones, discounts, next_q_target, next_q_online)
+            next_q_target = self.target_network(next_obs)  # (n_updates * batch, n_actions)
+        out: dict[str, Any] = {}
+        for k in range(n_updates):
+            s = slice(k * size, (k + 1) * size)
+            with torch.no_grad():
+                next_q_online = self.q_network(next_obs[s]) if self.double_dqn else None
+                y = td_target(rewards[s], dones[s], discounts[s], next_q_target[s], next_q_online)
+            out = self._gradient_step(obs[s], actions[s], y, weights[s])
+            if not torch.isfinite(out["td_loss"]):
+                break  # the caller stops the run
+        return out
+
+    def _gradient_step(self, obs: torch.Tensor, actions: torch.Tensor, y: torch.Tensor,
+                       weights: torch.Tensor) -> dict[str, Any]:
         q = self.q_network(obs).gather(1, actions).squeeze(1)  # Q(s, a; theta), (batch,)
         td_error = y - q
         per_sample = (F.smooth_l1_loss(q, y, reduction="none") if self.loss_name == "huber"

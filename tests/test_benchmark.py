@@ -1,0 +1,51 @@
+"""The benchmark's aggregation on a synthetic CSV, the 95% interval, and the quick mode's artefacts."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from benchmarks import agents as bench
+from orbcatch import report
+
+
+def test_aggregation_of_a_synthetic_csv_gives_median_and_spread_over_seeds(tmp_path):
+    rows = [{"agent": "dqn", "env": "cartpole", "seed": s, "sps": v, "steps_to_threshold": t}
+            for s, v, t in ((0, 900.0, 40000), (1, 1000.0, None), (2, 1300.0, 30000))]
+    rows += [{"agent": "sb3_dqn", "env": "cartpole", "seed": s, "sps": v, "steps_to_threshold": None}
+             for s, v in ((0, 400.0), (1, 500.0), (2, 450.0))]
+    report.write_csv(rows, tmp_path / "r.csv", ("agent", "env", "seed", "sps", "steps_to_threshold"))
+    back = report.read_csv(tmp_path / "r.csv")
+    assert back[1]["steps_to_threshold"] is None and back[0]["steps_to_threshold"] == 40000
+    dqn, sb3 = report.aggregate(back, ("env", "agent"), ("sps", "steps_to_threshold"))
+    assert (dqn["n"], dqn["sps_median"], dqn["sps_min"], dqn["sps_max"]) == (3, 1000.0, 900.0, 1300.0)
+    assert (dqn["steps_to_threshold_median"], dqn["steps_to_threshold_count"]) == (35000.0, 2)
+    assert sb3["sps_median"] == 450.0 and sb3["steps_to_threshold_median"] is None
+    table = report.markdown_table([dqn, sb3], ("env", "agent"), ("sps", "steps_to_threshold"))
+    assert "| cartpole | dqn | 3 | 1,000 [900, 1,300] | 35,000 [30,000, 40,000] (2/3) |" in table
+    assert "| cartpole | sb3_dqn | 3 | 450 [400, 500] | - (0/3) |" in table
+
+
+def test_mean_and_95_percent_interval_over_seeds_on_a_common_grid():
+    curves = [([0, 10], [1, 1]), ([0, 10], [2, 2]), ([0, 5, 10], [3, 3, 3])]
+    grid, mean, low, high = report.mean_interval(curves, points=3)
+    assert grid.tolist() == [0, 5, 10] and mean.tolist() == [2, 2, 2]
+    half = 4.303 * 1.0 / math.sqrt(3)  # t_{0.975, 2} x sample std 1 / sqrt(3)
+    assert high[0] - 2 == pytest.approx(half) and 2 - low[0] == pytest.approx(half)
+    _, _, low1, high1 = report.mean_interval(curves[:1])
+    assert (low1 == high1).all()  # one seed: no band
+
+
+def test_quick_mode_writes_all_four_artefacts(tmp_path):
+    out = bench.main(["--quick", "--seeds", "0", "--steps", "300", "--out", str(tmp_path)])
+    rows = report.read_csv(out / "results.csv")
+    assert [r["agent"] for r in rows] == ["dqn", "sb3_dqn", "nfq"]
+    assert all(r["env_steps"] == 300 and r["sps"] > 0 and r["peak_rss_mb"] > 50 for r in rows)
+    assert tuple(rows[0]) == bench.COLUMNS
+    md = (out / "results.md").read_text()
+    assert "Machine:" in md and "| cartpole | nfq | 1 |" in md and "dqn / sb3_dqn env steps per second" in md
+    for name in ("curves.png", "nfq_fit.png"):
+        assert (out / name).stat().st_size > 10_000
+    fits = report.read_csv(out / "nfq_fit.csv")
+    assert fits and fits[-1]["patterns"] == 300
