@@ -41,7 +41,7 @@ COMMON = ["progress=false", "torch_threads=1", "eval.video=false", "checkpoint.e
 # env presets: the overrides of every agent, the per-agent extras, the full budget
 ENVS: dict[str, dict[str, Any]] = {
     "cartpole": {"overrides": ["env=cartpole", "eval.every_steps=2500"], "steps": 50000,
-                 "nfq": ["agent.hidden_sizes=[64,64]", "agent.growth=0.1"]},
+                 "nfq": ["agent.hidden_sizes=[64,64]"]},  # growth=0.1 never reached 475 (seed 0, 62 fits)
     "level1_pixels": {"overrides": ["env=level1", "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
                       "nfq": ["agent.epochs=20", "agent.growth=0.5", "agent.chunk=2048"]},
     "level1_state": {"overrides": ["env=level1", "env.kwargs.obs_type=state", "model=mlp", "preprocess=none",
