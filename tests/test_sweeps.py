@@ -74,3 +74,20 @@ def test_report_of_a_folder_without_runs(tmp_path):
     cli = subprocess.run([sys.executable, "-m", "orbcatch.sweep_report", str(tmp_path)], cwd=ROOT,
                          capture_output=True, text=True, timeout=120)
     assert cli.returncode == 2 and len(cli.stderr.strip().splitlines()) == 1
+
+
+def test_optuna_study_persists_and_continues(tmp_path):
+    storage = f"sqlite:///{tmp_path / 'study.db'}"
+    for run, trials in (("a", 2), ("b", 1)):
+        done = subprocess.run([sys.executable, "train.py", "-m", "+sweep=optuna_dqn", "experiment=tiny",
+                               f"hydra.sweeper.n_trials={trials}", f"hydra.sweeper.storage={storage}",
+                               f"hydra.sweep.dir={tmp_path / run}"], cwd=ROOT, capture_output=True, text=True,
+                              timeout=600)
+        assert done.returncode == 0, done.stderr[-2000:]
+    import optuna
+
+    study = optuna.load_study(study_name="dqn_cartpole", storage=storage)
+    values = [t.value for t in study.trials]
+    assert len(values) == 3 and all(v is not None and v > 0 for v in values)
+    finished = sorted(json.loads(p.read_text())["return_mean"] for p in tmp_path.glob("*/*/eval.json"))
+    assert sorted(values) == pytest.approx(finished)  # the objective is train.py's return value
