@@ -1,7 +1,8 @@
 """Build a run's parts from its config: env factory, Q-network, DQN agent, replay memory.
 
-Components with a ``_target_`` (the model, preprocessing wrappers) are built with
-``hydra.utils.instantiate``, so a student's own class plugs in with one override.
+Components with a ``_target_`` (the model, preprocessing wrappers, ``reward.fn``) are built
+with ``hydra.utils.instantiate``, so a student's own class plugs in with one override
+(``orbcatch.extensions`` has the interfaces and their checks).
 """
 
 from __future__ import annotations
@@ -12,9 +13,9 @@ from typing import Any
 
 import gymnasium as gym
 import torch
-from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
+from orbcatch import extensions
 from orbcatch.agents.dqn import DQNAgent
 from orbcatch.replay import ReplayMemory
 from orbcatch.wrappers import make_env
@@ -40,14 +41,12 @@ def env_kwargs(cfg: DictConfig) -> dict[str, Any]:
 def env_factory(cfg: DictConfig) -> Callable[..., gym.Env]:
     """``factory(render_mode=None) -> env`` with the run's preprocessing (train and eval alike)."""
     pre = OmegaConf.to_container(cfg.preprocess, resolve=True) if "preprocess" in cfg else {}
-    wrappers = pre.pop("wrappers", None) or {}
-    built = [instantiate(w) for w in (wrappers.values() if isinstance(wrappers, dict) else wrappers)
-             if w is not None]
-    pre["wrappers"] = built
-    kwargs = env_kwargs(cfg)
+    pre["wrappers"] = extensions.build_wrappers(pre.pop("wrappers", None))  # a student's, if any
+    kwargs, make_reward = env_kwargs(cfg), extensions.reward_factory(cfg)
 
     def factory(render_mode: str | None = None) -> gym.Env:
-        return make_env(cfg.env.id, kwargs, cfg.env.get("max_episode_steps"), pre, render_mode)
+        return make_env(cfg.env.id, kwargs, cfg.env.get("max_episode_steps"), pre, render_mode,
+                        reward_fn=make_reward() if make_reward else None)
 
     return factory
 
@@ -60,7 +59,7 @@ def vector_env(factory: Callable[..., gym.Env], num_envs: int) -> gym.vector.Vec
 
 
 def q_network(cfg: DictConfig, obs_shape: tuple[int, ...], n_actions: int) -> torch.nn.Module:
-    net = instantiate(cfg.model, obs_shape=tuple(obs_shape), n_actions=int(n_actions))
+    net = extensions.build_model(cfg.model, tuple(obs_shape), int(n_actions))
     if not isinstance(net, torch.nn.Module):
         raise TypeError(f"model {cfg.model.get('_target_')} built a {type(net).__name__}; "
                         "allowed: a torch.nn.Module mapping (batch, *obs_shape) to (batch, n_actions)")
@@ -76,7 +75,9 @@ def dqn_agent(cfg: DictConfig, obs_shape: tuple[int, ...], n_actions: int, devic
 
 def replay_memory(cfg: DictConfig, obs_space: gym.spaces.Box, num_envs: int) -> ReplayMemory:
     a, stack = cfg.agent, int(cfg.preprocess.get("frame_stack", 1)) if "preprocess" in cfg else 1
-    is_stacked = stack > 1 and len(obs_space.shape) >= 3
+    # frame de-duplication needs the stack as it is; a student's wrapper that reshapes it
+    # (an extra channel, say) gets whole observations stored instead
+    is_stacked = stack > 1 and len(obs_space.shape) >= 3 and obs_space.shape[0] == stack
     return ReplayMemory(a.buffer_size, obs_space.shape, obs_space.dtype, n_envs=num_envs,
                         frame_stack=stack if is_stacked else 1, n_step=a.n_step, gamma=a.gamma,
                         prioritized=a.prioritized, alpha=a.per_alpha, seed=cfg.seed)

@@ -13,7 +13,7 @@ import numpy as np
 import torch
 from omegaconf import DictConfig
 
-from orbcatch import builders
+from orbcatch import builders, extensions
 from orbcatch.run import Run, TrainingDiverged
 
 
@@ -27,6 +27,8 @@ def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
     envs = builders.vector_env(run.env_factory, n_envs)
     obs_space, n_actions = envs.single_observation_space, int(envs.single_action_space.n)
     agent = builders.dqn_agent(cfg, obs_space.shape, n_actions, run.device)
+    explore = extensions.build_exploration(cfg)  # None: the agent's own epsilon-greedy
+    extensions.check_plugins(cfg, run.env_factory, agent.q_network, explore, n_actions)
     memory = builders.replay_memory(cfg, obs_space, n_envs)
     run.log_start(agent.q_network, memory)
     global_step = run.restore(agent, memory)
@@ -37,9 +39,13 @@ def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
     start_step, start_time, last, next_log = global_step, time.perf_counter(), {}, agent.updates + 100
 
     while global_step < cfg.total_steps:
-        # --- collect: epsilon-greedy on the online network --------------------------------
+        # --- collect: epsilon-greedy on the online network (or the exploration plug-in) ---
         epsilon = linear_schedule(a.initial_epsilon, a.final_epsilon, exploration_steps, global_step)
-        actions = agent.act(obs, epsilon)
+        if explore is None:
+            actions = agent.act(obs, epsilon)
+        else:  # a plug-in policy (orbcatch.extensions.ExplorationPolicy)
+            actions = np.asarray(explore(agent.q_values(obs), global_step, agent.rng))
+            epsilon = getattr(explore, "epsilon", epsilon)
         next_obs, rewards, terminated, truncated, infos = envs.step(actions)
         # --- store: the *final* observation of an ended episode, not the reset one ---------
         real_next = next_obs
@@ -71,7 +77,7 @@ def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
         # --- log, evaluate, checkpoint -----------------------------------------------------
         if agent.updates >= next_log:  # every 100 updates
             next_log += 100
-            run.log_learner(last, agent, global_step)
+            run.log_learner(last, agent, global_step, batch.obs)
         sps = (global_step - start_step) / max(time.perf_counter() - start_time, 1e-9)
         run.tick(global_step, epsilon=epsilon, sps=sps)
         run.maybe_evaluate(agent, global_step, memory)

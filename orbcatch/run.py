@@ -22,6 +22,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from orbcatch import builders
 from orbcatch.checkpoint import save_checkpoint
+from orbcatch.debug_tools import DebugLogger, QValueRecorder, action_names
 from orbcatch.evaluation import evaluate
 from orbcatch.logger import RunLogger
 from orbcatch.seeding import resolve_device, rng_states, set_rng_states
@@ -61,6 +62,7 @@ class Run:
         self.next_ckpt = (step0 // every_ckpt + 1) * every_ckpt if every_ckpt else math.inf
         self.start_time, self.wall_before = time.perf_counter(), resume_state.get("wall_seconds", 0.0) if resume_state else 0.0
         self.last_tick, self.sps = 0.0, 0.0
+        self.debug: DebugLogger | None = None
 
     # --- start / resume -----------------------------------------------------------------
     def log_start(self, network: torch.nn.Module, memory: Any | None = None) -> None:
@@ -103,10 +105,14 @@ class Run:
                 caught, missed = int(final_info["catches"][i]), int(final_info["misses"][i])
                 self.logger.scalar("charts/catch_rate", caught / max(caught + missed, 1), step)
 
-    def log_learner(self, out: dict[str, Any], agent: Any, step: int) -> None:
+    def log_learner(self, out: dict[str, Any], agent: Any, step: int, obs: np.ndarray | None = None) -> None:
+        """Scalars, and (orbcatch.debug_tools) histograms and the frame stack of the replay sample ``obs``."""
         self.logger.scalars({"losses/td_loss": out["td_loss"], "losses/q_values": out["q_values"],
                              "losses/grad_norm": out["grad_norm"], "losses/target_lag": agent.target_lag()}, step)
         self.logger.scalar("charts/SPS", self.sps, step)
+        if self.debug is None:
+            self.debug = DebugLogger(self.logger, self.dir, self.cfg.total_steps // 10)
+        self.debug.log(out, agent, step, obs)
 
     def tick(self, step: int, epsilon: float, sps: float) -> None:
         now = time.perf_counter()
@@ -129,7 +135,11 @@ class Run:
 
     def evaluate(self, agent: Any, step: int, video: bool = False) -> dict[str, Any]:
         e = self.cfg.eval
-        result = evaluate(lambda obs: agent.act(obs, e.epsilon), self.env_factory, e.episodes, e.seed, video)
+        recorder = QValueRecorder(agent) if video and hasattr(agent, "q_values") else None
+        result = evaluate(lambda obs: agent.act(obs, e.epsilon), self.env_factory, e.episodes, e.seed, video, recorder)
+        if recorder is not None:  # Q(s, a) of each action beside each frame of the video
+            names = action_names(self.cfg.env.get("family"), len(recorder.q_values[0]))
+            result["frames"] = recorder.annotate(result["frames"], names)
         wall = self.wall_seconds()
         figures = {"eval/return_mean": result["return_mean"], "eval/return_std": result["return_std"]}
         if "catch_rate" in result:

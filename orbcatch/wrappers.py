@@ -38,8 +38,11 @@ def is_image_space(space: gym.Space) -> bool:
 
 def make_env(env_id: str, kwargs: Mapping[str, Any] | None = None,
              max_episode_steps: int | None = None, preprocess: Mapping[str, Any] | None = None,
-             render_mode: str | None = None) -> gym.Env:
+             render_mode: str | None = None, reward_fn: Callable | None = None) -> gym.Env:
     """Make ``env_id`` with ``kwargs`` and wrap it with the preprocessing of ``preprocess``.
+
+    ``reward_fn`` (``orbcatch.extensions.Transition -> float``), if given, replaces the
+    reward right after the env, before frame skip and the episode statistics.
 
     ``preprocess`` keys: ``frame_skip`` (int, 1 = off), ``grayscale`` (bool), ``resize``
     ((h, w) or null), ``frame_stack`` (int, 1 = off), ``wrappers`` (callables taking and
@@ -56,6 +59,10 @@ def make_env(env_id: str, kwargs: Mapping[str, Any] | None = None,
     if max_episode_steps is not None:
         extra["max_episode_steps"] = int(max_episode_steps)
     env = gym.make(env_id, **dict(kwargs or {}), **extra)
+    if reward_fn is not None:
+        from orbcatch.extensions import CustomReward
+
+        env = CustomReward(env, reward_fn)
     env = RecordEpisodeStatistics(env)
     skip = int(pre.get("frame_skip", 1))
     if skip < 1:

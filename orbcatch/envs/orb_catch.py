@@ -240,7 +240,7 @@ class OrbCatchEnv(gym.Env):
 
     def _state_vector(self) -> np.ndarray:
         spec, world = self.spec_level, self.world
-        v = np.zeros(self.observation_space.shape, dtype=np.float32)
+        v = np.zeros(BASKET_FEATURES + ORB_FEATURES * self.state_slots, dtype=np.float32)  # also for pixels
         v[0] = 2 * world.basket_x / world.width - 1
         v[1] = world.basket_vx / spec.basket_max_speed
         v[2] = 1.0 if self.goal == 0 else -1.0

@@ -1,0 +1,220 @@
+"""Seeing what the agent sees and thinks (the slide's fifth task: debugging).
+
+* ``frame_stack_grid`` -- the preprocessed observation as the network gets it, its frames side
+  by side (TensorBoard ``debug/frame_stack`` and ``<run dir>/frame_stack.png``);
+* ``annotate`` / ``QValueRecorder`` -- an evaluation video with Q(s, a) of every action drawn
+  beside the frame, the chosen action highlighted (the run's ``eval.gif``);
+* ``DebugLogger`` -- Q-value, TD-error and gradient-norm histograms (TensorBoard ``hist/``).
+
+    python -m orbcatch.debug_tools frames env=level4 preprocess=gray64_stack4 --out stack.png
+    python -m orbcatch.debug_tools video --checkpoint outputs/<run dir> --out q_values.gif
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+PANEL_WIDTH = 150
+CHOSEN, OTHER, BACKGROUND = (255, 210, 40), (90, 140, 200), (24, 24, 32)
+
+
+def frame_stack_grid(obs: np.ndarray, gap: int = 2) -> np.ndarray | None:
+    """Frames of a stack (C, H, W) side by side: (H, C W + (C - 1) gap) uint8; an RGB or gray
+    frame as it is; None for a state vector (nothing to look at)."""
+    obs = np.asarray(obs)
+    if obs.ndim < 2:
+        return None
+    if obs.dtype != np.uint8:  # floats from a student's wrapper: min-max to 0..255
+        lo, hi = float(obs.min()), float(obs.max())
+        obs = ((obs - lo) / max(hi - lo, 1e-8) * 255).astype(np.uint8)
+    if obs.ndim == 2 or (obs.ndim == 3 and obs.shape[-1] in (1, 3) and obs.shape[0] > 4):
+        return obs
+    frames = obs.reshape(-1, *obs.shape[-2:])  # (C, H, W)
+    c, h, w = frames.shape
+    grid = np.full((h, c * w + (c - 1) * gap), 128, np.uint8)
+    for i, frame in enumerate(frames):
+        grid[:, i * (w + gap): i * (w + gap) + w] = frame
+    return grid
+
+
+def save_png(image: np.ndarray, path: str | Path) -> Path:
+    import imageio.v2 as imageio
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    imageio.imwrite(path, image)
+    return path
+
+
+def action_names(env_family: str | None, n_actions: int) -> list[str]:
+    if env_family == "orbcatch":
+        from orbcatch.envs import ACTION_NAMES
+
+        return list(ACTION_NAMES[:n_actions]) + [str(i) for i in range(len(ACTION_NAMES), n_actions)]
+    return [f"action {i}" for i in range(n_actions)]
+
+
+def annotate(frame: np.ndarray, q_values: Sequence[float], action: int, names: Sequence[str]) -> np.ndarray:
+    """``frame`` (H, W, 3) with a panel on its right: one bar per action, length
+    (Q(s, a) - min_a Q) / (max_a Q - min_a Q), its value, the chosen action in yellow."""
+    from PIL import Image, ImageDraw
+
+    frame = np.asarray(frame)
+    if frame.ndim == 2:
+        frame = np.repeat(frame[..., None], 3, axis=2)
+    h, w = frame.shape[:2]
+    image = Image.new("RGB", (w + PANEL_WIDTH, max(h, 20 * len(q_values) + 30)), BACKGROUND)
+    image.paste(Image.fromarray(frame.astype(np.uint8)), (0, 0))
+    draw = ImageDraw.Draw(image)
+    q = np.asarray(q_values, dtype=np.float64)
+    lo, span = q.min(), max(q.max() - q.min(), 1e-8)
+    row = max(min((h - 20) // max(len(q), 1), 40), 20)
+    draw.text((w + 6, 4), "Q(s, a)", fill=(230, 230, 230))
+    for i, (name, value) in enumerate(zip(names, q)):
+        top, colour = 20 + i * row, CHOSEN if i == action else OTHER
+        draw.rectangle([w + 6, top + 12, w + 6 + int((PANEL_WIDTH - 12) * (value - lo) / span), top + row - 4],
+                       fill=colour)
+        draw.text((w + 6, top), f"{'>' if i == action else ' '} {name} {value:+.3f}", fill=colour)
+    return np.asarray(image)
+
+
+class QValueRecorder:
+    """``on_step`` for ``orbcatch.evaluation.evaluate``: keeps Q(s, .) and the action of the
+    first ``limit`` steps (the first episode is the one the video shows)."""
+
+    def __init__(self, agent: Any, limit: int = 400) -> None:
+        self.agent, self.limit = agent, limit
+        self.q_values: list[np.ndarray] = []
+        self.actions: list[int] = []
+
+    def __call__(self, obs: np.ndarray, action: int) -> None:
+        if len(self.actions) < self.limit:
+            self.q_values.append(np.asarray(self.agent.q_values(obs[None]))[0])
+            self.actions.append(int(action))
+
+    def annotate(self, frames: Sequence[np.ndarray], names: Sequence[str] | None = None) -> list[np.ndarray]:
+        n = len(self.q_values[0]) if self.q_values else 0
+        names = list(names or action_names(None, n))
+        return [annotate(f, q, a, names) for f, q, a in zip(frames, self.q_values, self.actions)]
+
+
+class DebugLogger:
+    """Histograms of the learner and the frame stack, next to the ``losses/`` scalars.
+
+    ``hist/q_values``: Q(s, a) for every action over the last replay sample (values drifting
+    up without bound: over-estimation, Thrun & Schwartz 1993); ``hist/td_errors``: delta =
+    y - Q(s, a) of the last update; ``hist/grad_norms``: ||dL/dW|| per weight tensor (a layer
+    stuck at 0 learns nothing).  The frame stack goes to TensorBoard every ``image_every``
+    steps and once to ``<run dir>/frame_stack.png``.
+    """
+
+    def __init__(self, logger: Any, run_dir: Path, image_every: int) -> None:
+        self.logger, self.run_dir, self.image_every = logger, Path(run_dir), max(int(image_every), 1)
+        self.next_image = 0
+
+    def log(self, out: dict[str, Any], agent: Any, step: int, obs: np.ndarray | None = None) -> None:
+        if "td_errors" in out:
+            self.logger.histogram("hist/td_errors", _numpy(out["td_errors"]), step)
+        grads = [p.grad.norm().item() for p in agent.q_network.parameters() if p.grad is not None]
+        if grads:
+            self.logger.histogram("hist/grad_norms", np.array(grads), step)
+        if obs is None:
+            return
+        self.logger.histogram("hist/q_values", np.asarray(agent.q_values(obs[:256])), step)
+        if step >= self.next_image:
+            self.next_image = step + self.image_every
+            grid = frame_stack_grid(obs[0])
+            if grid is not None:
+                self.logger.image("debug/frame_stack", grid, step)
+                if not (self.run_dir / "frame_stack.png").exists():
+                    save_png(grid, self.run_dir / "frame_stack.png")
+
+
+def _numpy(x: Any) -> np.ndarray:
+    return x.detach().cpu().numpy() if torch.is_tensor(x) else np.asarray(x)
+
+
+# --- command line ------------------------------------------------------------------------
+def _config(checkpoint: str | None, overrides: list[str]):
+    from omegaconf import OmegaConf
+
+    if checkpoint:
+        from orbcatch.checkpoint import load_checkpoint
+
+        return OmegaConf.create(load_checkpoint(checkpoint)["config"])
+    from orbcatch.sanity import compose_config
+
+    return compose_config(overrides)
+
+
+def stack_png(cfg: Any, out: str | Path, steps: int = 12, seed: int = 0) -> Path:
+    """The frame stack after ``steps`` random steps of the configured env and preprocessing."""
+    from orbcatch import builders
+
+    env = builders.env_factory(cfg)()
+    obs, _ = env.reset(seed=seed)
+    env.action_space.seed(seed)
+    for _ in range(steps):
+        obs, *_ = env.step(env.action_space.sample())
+    env.close()
+    grid = frame_stack_grid(obs)
+    if grid is None:
+        raise ValueError(f"observations of shape {np.shape(obs)} are a state vector, not an image; "
+                         "allowed: a pixel env (env.kwargs.obs_type=pixels)")
+    return save_png(grid, out)
+
+
+def q_value_video(checkpoint: str, out: str | Path, seed: int = 1_000_000, steps: int = 300) -> dict[str, Any]:
+    """One greedy evaluation episode of a checkpoint, Q-values beside every frame."""
+    from orbcatch import builders
+    from orbcatch.checkpoint import load_checkpoint
+    from orbcatch.evaluate_checkpoint import policy_from_checkpoint
+    from orbcatch.evaluation import evaluate
+    from orbcatch.video import write_video
+
+    state = load_checkpoint(checkpoint)
+    act, cfg = policy_from_checkpoint(state, torch.device("cpu"))
+    agent = getattr(act, "__self__", None)
+    if not hasattr(agent, "q_values"):
+        raise ValueError(f"checkpoint of agent {cfg.agent.name!r} has no Q-values to draw; allowed: dqn, nfq")
+    recorder = QValueRecorder(agent, steps)
+    result = evaluate(lambda obs: act(obs, 0.0), builders.env_factory(cfg), 1, seed, True, recorder)
+    frames = recorder.annotate(result.pop("frames")[:steps], action_names(cfg.env.get("family"), agent.n_actions))
+    write_video(frames, out)
+    return result
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m orbcatch.debug_tools", description=__doc__.split("\n")[0])
+    parser.add_argument("mode", choices=("frames", "video"))
+    parser.add_argument("overrides", nargs="*", help="Hydra overrides (frames without --checkpoint)")
+    parser.add_argument("--checkpoint", default=None, help="a run directory or .pt file")
+    parser.add_argument("--out", default=None)
+    parser.add_argument("--seed", type=int, default=None)
+    parser.add_argument("--steps", type=int, default=None)
+    args = parser.parse_args(argv)
+    try:
+        if args.mode == "frames":
+            path = stack_png(_config(args.checkpoint, args.overrides), args.out or "outputs/frame_stack.png",
+                             args.steps or 12, args.seed or 0)
+            print(f"wrote {path}")
+        else:
+            if not args.checkpoint:
+                parser.error("video needs --checkpoint (a trained run)")
+            out = args.out or "outputs/q_values.gif"
+            result = q_value_video(args.checkpoint, out, 1_000_000 if args.seed is None else args.seed,
+                                   args.steps or 300)
+            print(f"wrote {out}: game score {result['return_mean']:.2f}")
+    except (ValueError, ImportError) as err:
+        parser.exit(2, f"error: {err}\n")
+    return 0
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,130 @@
+"""docs/assignment.md cannot drift: every command in it is composed and run here, on a tiny budget."""
+
+from __future__ import annotations
+
+import itertools
+import re
+import shlex
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from orbcatch import builders, debug_tools, play_vs_agent, sanity
+from orbcatch.checkpoint import load_checkpoint
+from orbcatch.evaluate_checkpoint import evaluate_checkpoint, policy_from_checkpoint
+from orbcatch.evaluation import evaluate
+from orbcatch.training import train
+from tests.test_train import compose_cfg
+
+ROOT = Path(__file__).resolve().parents[1]
+GUIDE = ROOT / "docs" / "assignment.md"
+PYTHON = ".venv/bin/python "
+RUN_DIR = "outputs/RUN_DIR"  # stands for the guide's `outputs/<run dir>`
+TINY = ["total_steps=120", "agent.learning_starts=40", "agent.train_freq=4", "agent.gradient_steps=1",
+        "agent.batch_size=16", "agent.buffer_size=300", "eval.every_steps=0", "eval.episodes=1", "eval.video=false",
+        "checkpoint.every_steps=0", "progress=false", "torch_threads=1", "env.max_episode_steps=40"]
+SMALL_FRAMES = ["env.kwargs.obs_size=[42,42]", "preprocess.resize=null"]  # OrbCatch only
+
+
+def guide_commands() -> list[tuple[list[str], str | None]]:
+    """(argv after the python executable, the check named by a `# fails: name` comment)."""
+    text = GUIDE.read_text()
+    commands = []
+    for block in re.findall(r"```bash\n(.*?)```", text, re.S):
+        for line in block.strip().splitlines():
+            command, _, comment = line.partition("#")
+            fails = re.match(r"\s*fails: (\w+)", comment)
+            argv = shlex.split(command.replace("outputs/<run dir>", RUN_DIR))
+            commands.append((argv, fails.group(1) if fails else None))
+    return commands
+
+
+COMMANDS = guide_commands()
+
+
+def ids(commands) -> list[str]:
+    return [" ".join(argv)[:90] for argv, _ in commands]
+
+
+@pytest.fixture(scope="module")
+def trained_run(tmp_path_factory) -> Path:
+    """A tiny level-1 run standing for the guide's `outputs/<run dir>`."""
+    run_dir = tmp_path_factory.mktemp("run")
+    train(compose_cfg(["env=level1", *SMALL_FRAMES, *TINY, "eval.every_steps=60"], run_dir))
+    return run_dir
+
+
+def with_run(argv: list[str], run_dir: Path, out_dir: Path) -> list[str]:
+    argv = [a.replace(RUN_DIR, str(run_dir)) for a in argv]
+    return [str(out_dir / Path(a).name) if a.startswith("outputs/") else a for a in argv]
+
+
+def test_the_guide_has_the_commands_of_every_task():
+    argv = [" ".join(a) for a, _ in COMMANDS]
+    for needle in ("reward.fn._target_=examples.student.reward", "preprocess.wrappers.student._target_=examples",
+                   "model._target_=examples.student.network", "exploration._target_=examples.student",
+                   "orbcatch.sanity", "orbcatch.debug_tools", "orbcatch.play_vs_agent", "env=level5"):
+        assert any(needle in a for a in argv), needle
+    assert all(a[0] in (PYTHON.strip(), ".venv/bin/tensorboard") for a, _ in COMMANDS)
+
+
+TRAIN = [(a, f) for a, f in COMMANDS if a[1:2] == ["train.py"]]
+
+
+@pytest.mark.parametrize("argv, fails", TRAIN, ids=ids(TRAIN))
+def test_every_train_command_of_the_guide_runs(tmp_path, argv, fails):
+    overrides = argv[2:]
+    if "-m" in overrides:  # a sweep: every combination composes (training them is the sweep tests' job)
+        overrides.remove("-m")
+        axes = [[f"{k}={v}" for v in vals.split(",")] for k, vals in (o.split("=", 1) for o in overrides)]
+        for combo in itertools.product(*axes):
+            assert compose_cfg(list(combo)).agent.family == "online"
+        return
+    orbcatch = not any(o == "env=cartpole" for o in overrides)
+    cfg = compose_cfg(overrides + TINY + (SMALL_FRAMES if orbcatch else []), tmp_path)
+    assert np.isfinite(train(cfg))
+    assert (tmp_path / "eval.json").is_file()
+
+
+SANITY = [(a, f) for a, f in COMMANDS if a[1:3] == ["-m", "orbcatch.sanity"] and len(a) > 3]
+
+
+@pytest.mark.parametrize("argv, fails", SANITY, ids=ids(SANITY))
+def test_every_sanity_command_of_the_guide_passes_or_fails_as_it_says(capsys, argv, fails):
+    # the bare command (the default configuration) is tests/test_sanity.py's first test
+    status = sanity.main(argv[3:] + ["torch_threads=1", "--episodes", "1", "--updates", "60"])
+    out = capsys.readouterr().out
+    if fails:
+        assert status == 1 and re.search(rf"^FAIL  {fails}", out, re.M), out
+    else:
+        assert status == 0, out
+
+
+def test_the_guide_commands_on_a_trained_run(tmp_path, trained_run, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    tools = [with_run(a, trained_run, tmp_path) for a, _ in COMMANDS if a[1:3] == ["-m", "orbcatch.debug_tools"]]
+    for argv in tools:
+        assert debug_tools.main(argv[3:]) == 0
+    assert (tmp_path / "stack64.png").stat().st_size > 500 and (tmp_path / "q_values.gif").stat().st_size > 5000
+    from hydra import compose, initialize_config_dir
+
+    (evaluate_argv,) = [with_run(a, trained_run, tmp_path) for a, _ in COMMANDS if a[1:2] == ["evaluate.py"]]
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        cfg = compose("evaluate", overrides=evaluate_argv[2:] + ["episodes=2", "video=false"])
+    assert evaluate_checkpoint(cfg)["episodes"] == 2
+    (play_argv,) = [with_run(a, trained_run, tmp_path) for a, _ in COMMANDS if "orbcatch.play_vs_agent" in a]
+    play_vs_agent.main(play_argv[3:] + ["--player", "left", "--episodes", "2"])
+    assert "| mean |" in capsys.readouterr().out
+
+
+def test_play_vs_agent_scores_both_on_the_same_seeds(trained_run):
+    rows = play_vs_agent.play_vs_agent(str(trained_run), episodes=2, player="left", report=lambda line: None)
+    state = load_checkpoint(trained_run, name="best.pt")
+    act, cfg = policy_from_checkpoint(state, torch.device("cpu"))
+    factory, seed = builders.env_factory(cfg), cfg.eval.seed
+    agent = evaluate(lambda obs: act(obs, 0.0), factory, 2, seed)["scores"]
+    left = evaluate(lambda obs: np.ones(len(obs), int), factory, 2, seed)["scores"]  # sanity's always_left
+    assert [r["seed"] for r in rows] == [seed, seed + 1]
+    assert [r["agent"] for r in rows] == agent and [r["you"] for r in rows] == left
