@@ -14,6 +14,7 @@ import torch
 from omegaconf import DictConfig
 
 from orbcatch import builders, extensions
+from orbcatch.curriculum import Curriculum
 from orbcatch.run import Run, TrainingDiverged
 
 
@@ -24,6 +25,9 @@ def linear_schedule(start: float, end: float, duration: int, t: int) -> float:
 
 def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
     a, n_envs = cfg.agent, cfg.num_envs
+    curriculum = Curriculum(cfg) if cfg.get("curriculum") else None
+    if curriculum is not None:
+        run.env_factory = builders.env_factory(curriculum.config())
     envs = builders.vector_env(run.env_factory, n_envs)
     obs_space, n_actions = envs.single_observation_space, int(envs.single_action_space.n)
     agent = builders.dqn_agent(cfg, obs_space.shape, n_actions, run.device)
@@ -80,6 +84,15 @@ def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
             run.log_learner(last, agent, global_step, batch.obs)
         sps = (global_step - start_step) / max(time.perf_counter() - start_time, 1e-9)
         run.tick(global_step, epsilon=epsilon, sps=sps)
-        run.maybe_evaluate(agent, global_step, memory)
+        result = run.maybe_evaluate(agent, global_step, memory)
+        if curriculum is not None and result is not None and curriculum.promote(result, global_step):
+            memory.end_episodes(obs)  # the level changes under the agent: a truncation
+            envs.close()
+            run.env_factory = builders.env_factory(curriculum.config())
+            envs = builders.vector_env(run.env_factory, n_envs)
+            obs, _ = envs.reset(seed=cfg.seed + global_step)
+        if curriculum is not None and result is not None:
+            run.history[-1]["level"] = curriculum.level
+            run.logger.scalar("charts/curriculum_level", curriculum.level, global_step)
     envs.close()
     return run.finish(agent, global_step, memory)

@@ -114,6 +114,15 @@ class ReplayMemory:
             self._write(ended, self._newest(next_obs)[end], 0, 0.0, False, True, False)
             self.ep_t[ended] = 0
 
+    def end_episodes(self, final_obs: np.ndarray) -> None:
+        """Cut every column's episode here, as a truncation with final state ``final_obs``
+        (the curriculum does this when it changes the level under the agent)."""
+        cols = np.arange(self.n_envs)[(self.written > 0) & (self.ep_t > 0)]
+        if len(cols):
+            self.episode_end[(self.pos[cols] - 1) % self.cap, cols] = True
+            self._write(cols, self._newest(final_obs)[cols], 0, 0.0, False, True, False)
+        self.ep_t[:] = 0
+
     def _newest(self, obs: np.ndarray) -> np.ndarray:
         obs = np.asarray(obs)
         return obs[:, -1] if self.k > 1 else obs  # (n_envs, *frame_shape)

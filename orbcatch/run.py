@@ -124,14 +124,17 @@ class Run:
         self.logger.progress(step, sps=sps, score=score, eps=epsilon)
 
     # --- evaluation and checkpoints -----------------------------------------------------
-    def maybe_evaluate(self, agent: Any, step: int, memory: Any | None = None) -> None:
+    def maybe_evaluate(self, agent: Any, step: int, memory: Any | None = None) -> dict[str, Any] | None:
+        """Evaluate and checkpoint when due; returns the evaluation's result, if one ran."""
+        result = None
         if step >= self.next_eval:
             self.next_eval += self.cfg.eval.every_steps
             if step < self.cfg.total_steps:  # the final evaluation is finish()'s
-                self.evaluate(agent, step)
+                result = self.evaluate(agent, step)
         if step >= self.next_ckpt:
             self.next_ckpt += self.cfg.checkpoint.every_steps
             self.save(agent, step, memory, "last.pt")
+        return result
 
     def evaluate(self, agent: Any, step: int, video: bool = False) -> dict[str, Any]:
         e = self.cfg.eval

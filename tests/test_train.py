@@ -191,3 +191,20 @@ def test_pixel_level1_tiny_run_with_frame_stacks(tmp_path):
     result = json.loads((tmp_path / "eval.json").read_text())
     assert result["env_steps"] == 300 and 0.0 <= result["catch_rate"] <= 1.0
     assert (tmp_path / "eval.gif").is_file()
+
+
+def test_curriculum_moves_the_same_agent_up_the_levels(tmp_path):
+    overrides = ["experiment=curriculum", "total_steps=600", "agent.learning_starts=100", "agent.buffer_size=1000",
+                 "eval.every_steps=200", "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0",
+                 "progress=false", "torch_threads=1", "env.max_episode_steps=60",
+                 "curriculum.promote_at=0.01", "curriculum.levels=[1,3,5]"]
+    train(compose_cfg(overrides, tmp_path))
+    history = json.loads((tmp_path / "eval.json").read_text())["history"]
+    levels = [h.get("level") for h in history[:-1]]
+    assert levels[0] in (1, 3) and levels[-1] == 5 or all(h["catch_rate"] < 0.01 for h in history[:-1])
+    assert sorted(set(levels)) == sorted(set(levels) & {1, 3, 5})
+
+
+def test_curriculum_with_an_unknown_level_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="curriculum.levels = \\[1, 9\\] names unknown levels \\[9\\]"):
+        train(compose_cfg(["experiment=curriculum", "curriculum.levels=[1,9]", "progress=false"], tmp_path))
