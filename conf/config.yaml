@@ -3,17 +3,17 @@
 # command line, e.g. `python train.py env=level3 model=nature_cnn agent.lr=1e-4`.
 defaults:
   - _self_               # first: every group below (and experiment) may override these keys
-  - agent: dqn
+  - agent: dqn_pixels     # DQN + Double + 3-step returns; env=cartpole brings agent=dqn
   - exploration: epsilon_greedy   # the online agents' policy; exploration._target_=yours
   - model: small_cnn
   - reward: potential
-  - preprocess: gray84_stack4
+  - preprocess: gray64_stack4   # gray 64x64 x 4, frame skip 4
   - env: level1          # after agent/model: an env file may bring tuned defaults (cartpole)
   - experiment: null     # presets, e.g. experiment=quick
   - override hydra/launcher: joblib   # `-m` sweeps run as local parallel processes
 
 seed: 0
-total_steps: 60000        # env steps (agent steps, after frame skip), all envs together
+total_steps: 100000       # env steps (agent steps, after frame skip), all envs together
 device: auto              # auto (CUDA when present) | cpu | cuda | cuda:1 ...
 resume: null              # a run directory or checkpoint file to continue
 run_dir: null             # null: Hydra's run dir (outputs/...); set it to write elsewhere

@@ -186,3 +186,15 @@ def test_human_render_opens_a_headless_window():
         env.step(1)
     assert env.unwrapped._window is not None
     env.close()
+
+
+@pytest.mark.parametrize("level", LEVEL_IDS)
+def test_level_yaml_lists_every_field_of_its_levelspec(level):
+    """conf/env/levelN.yaml and LEVELS[N] must not drift apart."""
+    from pathlib import Path
+
+    from omegaconf import OmegaConf
+
+    fields = OmegaConf.to_container(OmegaConf.load(Path(__file__).parents[1] / f"conf/env/level{level}.yaml").kwargs.level)
+    assert make_level(fields) == LEVELS[level]
+    assert set(fields) - {"base"} == set(LEVELS[level].__dataclass_fields__)

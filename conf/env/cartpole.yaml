@@ -3,6 +3,7 @@
 # Package _global_ so that it brings DQN defaults tuned for CartPole (those of the
 # rl-baselines3-zoo: bulk updates, frequent target syncs); the command line still wins.
 defaults:
+  - override /agent: dqn
   - override /model: mlp
   - override /preprocess: none
   - override /reward: sparse

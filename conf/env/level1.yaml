@@ -26,7 +26,7 @@ kwargs:
     obstacles: []
     basket_width: 70.0
     basket_accel: 1800.0
-    basket_max_speed: 320.0
+    basket_max_speed: 200.0
     basket_friction: 0.25
     lives: 3
     physics_substeps: 3

@@ -1,5 +1,5 @@
-# DQN's preprocessing (Mnih et al. 2015): frame skip, gray, 84x84, stack of 4.
-frame_skip: 2
+# DQN's preprocessing (Mnih et al. 2015): frame skip 4 (max of the last two), gray, 84x84, stack of 4.
+frame_skip: 4
 grayscale: true
 resize: [84, 84]
 frame_stack: 4

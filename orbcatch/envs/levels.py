@@ -96,7 +96,7 @@ class LevelSpec:
 
 
 LEVELS: dict[int, LevelSpec] = {
-    1: LevelSpec(name="level1"),
+    1: LevelSpec(name="level1", basket_max_speed=200.0),  # slow: fine control at frame skip 4
     2: LevelSpec(name="level2", max_orbs=3, spawn_interval=12, orb_speed=110.0,
                  orb_vx_max=140.0, gravity=160.0, elasticity=0.8, lives=5),
     3: LevelSpec(name="level3", max_orbs=3, spawn_interval=12, orb_speed=110.0,
