@@ -25,8 +25,10 @@ def test_sanity_passes_on_the_default_configuration():
     assert statuses(results) == {"config": "PASS", "plugins": "PASS", "overfit_batch": "PASS",
                                  "loss_decreases": "PASS", "target_network": "PASS",
                                  "random_agent": "INFO", "always_left": "INFO"}
-    # 59 = (60000 - 5000) // 1000 syncs; the baselines are the evaluation protocol's own numbers
-    assert "55 syncs after learning starts" in lines[4]
+    # (total_steps - learning_starts) // target_update_interval syncs; the baselines are the
+    # evaluation protocol's own numbers
+    syncs = (cfg.total_steps - cfg.agent.learning_starts) // cfg.agent.target_update_interval
+    assert f"{syncs} syncs after learning starts" in lines[4]
     from orbcatch import builders
 
     left = evaluate(lambda obs: np.ones(len(obs), int), builders.env_factory(cfg), 2, cfg.eval.seed)

@@ -49,7 +49,8 @@ def test_same_networks_as_ours_and_replay_bytes_beside_ours():
     cfg = compose_cfg(["agent=sb3_dqn", "env=cartpole"])
     model = build_model(cfg, _venv(cfg), torch.device("cpu"))
     assert n_params(model.q_net) == n_params(builders.q_network(cfg, (4,), 2)) == 67586
-    pix = compose_cfg(["agent=sb3_dqn", "env=level1", "model=nature_cnn", "agent.buffer_size=1000"])
+    pix = compose_cfg(["agent=sb3_dqn", "env=level1", "model=nature_cnn", "preprocess=gray84_stack4",
+                       "agent.buffer_size=1000"])
     model = build_model(pix, _venv(pix), torch.device("cpu"))
     assert n_params(model.q_net) == n_params(builders.q_network(pix, (4, 84, 84), 3))
     ours = builders.replay_memory(pix, model.observation_space, 1).bytes_per_transition
