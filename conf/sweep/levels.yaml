@@ -2,7 +2,7 @@
 # Question: how much harder is each goal level, and a wider arena, for the same DQN budget?
 # Grid: levels 1-5 x 3 seeds (state vectors, MLP) = 15 runs of 40k env steps; add
 # `env.kwargs.level.arena_scale=1.0,1.5,2.0` on the command line to sweep arena sizes too.
-# Expected run time on a 2-core CPU: ~45 min.
+# Expected run time on a 2-core CPU: ~20 min, estimated from the reward-shaping sweep (not run in full yet).
 #   python train.py -m +sweep=levels
 defaults:
   - override /model: mlp

@@ -3,7 +3,7 @@
 # the unshaped game score and catch rate, never by the shaped return -- and does the
 # potential-based one leave the learned policy's game score unharmed (Ng et al. 1999)?
 # Grid: 5 rewards x 3 seeds = 15 runs of 25k env steps (MLP on the state vector, cheap).
-# Expected run time on a 2-core CPU (joblib, 2 jobs at a time, 1 torch thread each): ~25 min.
+# Run time on this 2-core CPU (joblib, 2 jobs at a time, 1 torch thread each): 8 min, measured.
 #   python train.py -m +sweep=reward_shaping
 #   python -m orbcatch.sweep_report multirun/<date>/<time>
 defaults:
