@@ -2,7 +2,7 @@
 # Question: which Q-network learns level 1 fastest per env step and per CPU second --
 # nature_cnn, small_cnn, dueling small_cnn (pixels, gray 64x64 x 4), or an MLP on the state?
 # Grid: 4 architectures x 3 seeds = 12 runs of 30k env steps.
-# Expected run time on a 2-core CPU: ~2.5 h, estimated from the main job (163 steps/s for small_cnn,
+# Expected run time on a 2-core CPU: ~1 h, estimated from the main job (163 steps/s for small_cnn,
 # nature_cnn ~3x slower); not run in full yet.
 #   python train.py -m +sweep=architectures
 defaults:
