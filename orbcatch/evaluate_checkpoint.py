@@ -28,8 +28,9 @@ def policy_from_checkpoint(state: dict[str, Any], device) -> tuple[Any, DictConf
     obs_shape, n_actions = env.observation_space.shape, int(env.action_space.n)
     env.close()
     if family in ("online", "nfq"):
-        agent = builders.dqn_agent(cfg, obs_shape, n_actions, device) if family == "online" else None
-        if agent is None:
+        if family == "online":
+            agent = builders.dqn_agent(cfg, obs_shape, n_actions, device)
+        else:
             from orbcatch.agents.nfq import nfq_agent
 
             agent = nfq_agent(cfg, obs_shape, n_actions, device)
