@@ -63,18 +63,13 @@ def slip_outcomes(a: int, slip: float) -> list[tuple[int, float]]:
     return [(a, 1.0 - slip), ((a + 1) % 4, slip / 2), ((a + 3) % 4, slip / 2)]
 
 
-def gridworld_4x4(gamma: float = 1.0, step_reward: float = -1.0) -> tuple[MDP, GridLayout]:
-    """Deck 000's small gridworld: states 1..14, one terminal state shown twice (two corners),
-    r = -1 on all transitions, moves off the grid leave the state unchanged, undiscounted.
-
-    The two terminal corners are states 0 and 15 here (both absorbing, value 0).
-    """
-    rows = cols = 4
+def _deterministic_grid(rows: int, cols: int, terminals: list[int], reward) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """P[s, a, s'] and R[s, a, s'] of a deterministic grid without walls: a move off the grid
+    stays put, ``terminals`` are absorbing (reward 0), every other move pays ``reward(s')``."""
     S, A = rows * cols, 4
-    P = np.zeros((S, A, S))
-    R = np.zeros((S, A, S))
+    P, R = np.zeros((S, A, S)), np.zeros((S, A, S))
     terminal = np.zeros(S, bool)
-    terminal[[0, S - 1]] = True
+    terminal[terminals] = True
     for s in range(S):
         r, c = divmod(s, cols)
         for a in range(A):
@@ -82,8 +77,21 @@ def gridworld_4x4(gamma: float = 1.0, step_reward: float = -1.0) -> tuple[MDP, G
                 P[s, a, s] = 1.0
                 continue
             nr, nc = _step(rows, cols, set(), r, c, a)
-            P[s, a, nr * cols + nc] = 1.0
-            R[s, a, nr * cols + nc] = step_reward
+            s2 = nr * cols + nc
+            P[s, a, s2] = 1.0
+            R[s, a, s2] = reward(s2)
+    return P, R, terminal
+
+
+def gridworld_4x4(gamma: float = 1.0, step_reward: float = -1.0) -> tuple[MDP, GridLayout]:
+    """Deck 000's small gridworld: states 1..14, one terminal state shown twice (two corners),
+    r = -1 on all transitions, moves off the grid leave the state unchanged, undiscounted.
+
+    The two terminal corners are states 0 and 15 here (both absorbing, value 0).
+    """
+    rows = cols = 4
+    S = rows * cols
+    P, R, terminal = _deterministic_grid(rows, cols, [0, S - 1], lambda s2: step_reward)
     layout = GridLayout(np.arange(S).reshape(rows, cols), labels={(0, 0): "T", (3, 3): "T"})
     return MDP(P, R, gamma, terminal, name="gridworld_4x4"), layout
 
@@ -137,22 +145,9 @@ def q_learning_gridworld(rows: int = 4, cols: int = 4, gamma: float = 0.9, goal_
     """
     if start not in ("random", "corner"):
         raise ValueError(f"start = {start!r}: allowed values are 'random', 'corner'")
-    S, A = rows * cols, 4
+    S = rows * cols
     goal = cols - 1  # top right
-    P = np.zeros((S, A, S))
-    R = np.zeros((S, A, S))
-    terminal = np.zeros(S, bool)
-    terminal[goal] = True
-    for s in range(S):
-        r, c = divmod(s, cols)
-        for a in range(A):
-            if terminal[s]:
-                P[s, a, s] = 1.0
-                continue
-            nr, nc = _step(rows, cols, set(), r, c, a)
-            s2 = nr * cols + nc
-            P[s, a, s2] = 1.0
-            R[s, a, s2] = goal_reward if s2 == goal else 0.0
+    P, R, terminal = _deterministic_grid(rows, cols, [goal], lambda s2: goal_reward if s2 == goal else 0.0)
     start_dist = None
     if start == "corner":
         start_dist = np.zeros(S)
