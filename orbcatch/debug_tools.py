@@ -110,15 +110,19 @@ class DebugLogger:
     ``hist/q_values``: Q(s, a) for every action over the last replay sample (values drifting
     up without bound: over-estimation, Thrun & Schwartz 1993); ``hist/td_errors``: delta =
     y - Q(s, a) of the last update; ``hist/grad_norms``: ||dL/dW|| per weight tensor (a layer
-    stuck at 0 learns nothing).  The frame stack goes to TensorBoard every ``image_every``
-    steps and once to ``<run dir>/frame_stack.png``.
+    stuck at 0 learns nothing).  Histograms go to TensorBoard every ``hist_every`` steps (each
+    costs ~2 ms, as much as a few CartPole updates), the frame stack every ``image_every`` steps
+    and once to ``<run dir>/frame_stack.png``.
     """
 
-    def __init__(self, logger: Any, run_dir: Path, image_every: int) -> None:
+    def __init__(self, logger: Any, run_dir: Path, image_every: int, hist_every: int = 0) -> None:
         self.logger, self.run_dir, self.image_every = logger, Path(run_dir), max(int(image_every), 1)
-        self.next_image = 0
+        self.hist_every, self.next_image, self.next_hist = max(int(hist_every), 0), 0, 0
 
     def log(self, out: dict[str, Any], agent: Any, step: int, obs: np.ndarray | None = None) -> None:
+        if step < self.next_hist:
+            return
+        self.next_hist = step + self.hist_every
         if "td_errors" in out:
             self.logger.histogram("hist/td_errors", _numpy(out["td_errors"]), step)
         grads = [p.grad.norm().item() for p in agent.q_network.parameters() if p.grad is not None]

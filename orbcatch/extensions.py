@@ -28,6 +28,8 @@ from hydra.errors import InstantiationException
 from hydra.utils import get_object, instantiate
 from omegaconf import DictConfig, OmegaConf
 
+from orbcatch.agents.dqn import epsilon_greedy
+
 
 class PluginError(ValueError):
     """A student's plug-in broke its interface; the message names it and what is allowed."""
@@ -240,9 +242,7 @@ class LinearEpsilonGreedy:
     def __call__(self, q_values: np.ndarray, global_step: int, rng: np.random.Generator) -> np.ndarray:
         self.epsilon = self.initial + (self.final - self.initial) * min(global_step / self.duration, 1.0)
         n, n_actions = q_values.shape
-        explore = rng.random(n) < self.epsilon
-        actions = rng.integers(0, n_actions, n)
-        return np.where(explore, actions, q_values.argmax(axis=1))
+        return epsilon_greedy(lambda: q_values.argmax(axis=1), n, n_actions, self.epsilon, rng)
 
 
 def build_exploration(cfg: DictConfig) -> ExplorationPolicy | None:

@@ -7,11 +7,12 @@ directory are handled by ``orbcatch.run.Run`` so that all agents share them.
 from __future__ import annotations
 
 import time
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
 import torch
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
 from orbcatch import builders, extensions
 from orbcatch.curriculum import Curriculum
@@ -24,7 +25,8 @@ def linear_schedule(start: float, end: float, duration: int, t: int) -> float:
 
 
 def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
-    a, n_envs = cfg.agent, cfg.num_envs
+    # plain attributes: a DictConfig lookup costs ~20 us, a third of a CartPole env step
+    a, n_envs, total_steps = SimpleNamespace(**OmegaConf.to_container(cfg.agent, resolve=True)), cfg.num_envs, cfg.total_steps
     curriculum = Curriculum(cfg) if cfg.get("curriculum") else None
     if curriculum is not None:
         run.env_factory = builders.env_factory(curriculum.config())
@@ -37,12 +39,12 @@ def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
     run.log_start(agent.q_network, memory)
     global_step = run.restore(agent, memory)
     obs, _ = envs.reset(seed=cfg.seed + global_step)
-    exploration_steps = int(a.exploration_fraction * cfg.total_steps)
+    exploration_steps = int(a.exploration_fraction * total_steps)
     next_update = max(a.learning_starts, global_step) + a.train_freq
     next_sync = global_step + a.target_update_interval
     start_step, start_time, last, next_log = global_step, time.perf_counter(), {}, agent.updates + 100
 
-    while global_step < cfg.total_steps:
+    while global_step < total_steps:
         # --- collect: epsilon-greedy on the online network (or the exploration plug-in) ---
         epsilon = linear_schedule(a.initial_epsilon, a.final_epsilon, exploration_steps, global_step)
         if explore is None:
@@ -65,7 +67,7 @@ def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
         # --- learn: gradient_steps updates every train_freq env steps ----------------------
         if global_step >= next_update:
             next_update += a.train_freq
-            beta = linear_schedule(a.per_beta0, 1.0, cfg.total_steps, global_step)
+            beta = linear_schedule(a.per_beta0, 1.0, total_steps, global_step)
             burst = 1 if a.prioritized else a.gradient_steps  # PER: priorities change between updates
             for _ in range(a.gradient_steps // burst):
                 batch = memory.sample(a.batch_size * burst, beta)

@@ -16,6 +16,15 @@ from collections.abc import Sequence
 
 import torch
 from torch import nn
+from torch.nn import functional as F
+
+
+def linear(layer: nn.Linear, x: torch.Tensor) -> torch.Tensor:
+    """``layer(x)`` without ``nn.Module.__call__``: x W^T + b.
+
+    The module call's hook bookkeeping costs ~12 us per layer on a small CPU; on CartPole's
+    MLP that was 40% of choosing an action (and of every forward pass of the update)."""
+    return F.linear(x, layer.weight, layer.bias)
 
 
 class QHead(nn.Module):
@@ -28,11 +37,11 @@ class QHead(nn.Module):
             self.value = nn.Sequential(nn.Linear(in_features, hidden), nn.ReLU(), nn.Linear(hidden, 1))
             self.advantage = nn.Sequential(nn.Linear(in_features, hidden), nn.ReLU(), nn.Linear(hidden, n_actions))
         else:
-            self.q = nn.Sequential(nn.Linear(in_features, hidden), nn.ReLU(), nn.Linear(hidden, n_actions))
+            self.fc, self.out = nn.Linear(in_features, hidden), nn.Linear(hidden, n_actions)
 
     def forward(self, features: torch.Tensor) -> torch.Tensor:
         if not self.dueling:
-            return self.q(features)  # (batch, n_actions)
+            return linear(self.out, torch.relu(linear(self.fc, features)))  # (batch, n_actions)
         advantage = self.advantage(features)
         return self.value(features) + advantage - advantage.mean(dim=1, keepdim=True)
 
@@ -88,14 +97,15 @@ class MLPQNetwork(nn.Module):
     def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden_sizes: Sequence[int] = (120, 84),
                  dueling: bool = False) -> None:
         super().__init__()
-        sizes, layers = [int(torch.tensor(obs_shape).prod())] + list(hidden_sizes[:-1]), []
-        for a, b in zip(sizes, sizes[1:]):
-            layers += [nn.Linear(a, b), nn.ReLU()]
-        self.torso = nn.Sequential(nn.Flatten(), *layers)
+        sizes = [int(torch.tensor(obs_shape).prod())] + list(hidden_sizes[:-1])
+        self.hidden = nn.ModuleList(nn.Linear(a, b) for a, b in zip(sizes, sizes[1:]))
         self.head = QHead(sizes[-1], hidden_sizes[-1], n_actions, dueling)
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
-        return self.head(self.torso(obs.float()))  # (batch, n_actions)
+        x = obs.flatten(1).float()
+        for layer in self.hidden:
+            x = torch.relu(linear(layer, x))
+        return self.head(x)  # (batch, n_actions)
 
 
 def mlp(obs_shape: Sequence[int], n_actions: int, hidden_sizes: Sequence[int] = (120, 84),

@@ -106,48 +106,50 @@ class ReplayMemory:
         """
         terminated = np.asarray(terminated, dtype=bool)
         end = terminated | np.asarray(truncated, dtype=bool)
-        cols = np.arange(self.n_envs)
-        self._write(cols, self._newest(obs), actions, rewards, terminated, end, True)
-        self.ep_t += 1
-        if end.any():
-            ended = cols[end]
-            self._write(ended, self._newest(next_obs)[end], 0, 0.0, False, True, False)
-            self.ep_t[ended] = 0
+        frames, next_frames = self._newest(obs), self._newest(next_obs)
+        for c in range(self.n_envs):
+            self._write(c, frames[c], actions[c], rewards[c], terminated[c], end[c], True)
+            self.ep_t[c] += 1
+            if end[c]:  # the final state's slot, then the next episode starts at t = 0
+                self._write(c, next_frames[c], 0, 0.0, False, True, False)
+                self.ep_t[c] = 0
 
     def end_episodes(self, final_obs: np.ndarray) -> None:
         """Cut every column's episode here, as a truncation with final state ``final_obs``
         (the curriculum does this when it changes the level under the agent)."""
-        cols = np.arange(self.n_envs)[(self.written > 0) & (self.ep_t > 0)]
-        if len(cols):
-            self.episode_end[(self.pos[cols] - 1) % self.cap, cols] = True
-            self._write(cols, self._newest(final_obs)[cols], 0, 0.0, False, True, False)
+        frames = self._newest(final_obs)
+        for c in range(self.n_envs):
+            if self.written[c] > 0 and self.ep_t[c] > 0:
+                self.episode_end[(self.pos[c] - 1) % self.cap, c] = True
+                self._write(c, frames[c], 0, 0.0, False, True, False)
         self.ep_t[:] = 0
 
     def _newest(self, obs: np.ndarray) -> np.ndarray:
         obs = np.asarray(obs)
         return obs[:, -1] if self.k > 1 else obs  # (n_envs, *frame_shape)
 
-    def _write(self, cols, frame, action, reward, terminated, end, is_transition) -> None:
-        rows = self.pos[cols]
-        self.frames[rows, cols] = frame
-        self.actions[rows, cols], self.rewards[rows, cols] = action, reward
-        self.terminated[rows, cols], self.episode_end[rows, cols] = terminated, end
-        self.is_transition[rows, cols], self.t[rows, cols] = is_transition, self.ep_t[cols]
-        self._mark(rows, cols, False)  # its successor is not stored yet
-        full = self.written[cols] >= self.cap
-        for back in range(1, self.k):  # the oldest slots just lost part of their frame history
-            self._mark((rows[full] + back) % self.cap, cols[full], False)
-        ready = self.written[cols] >= self.n_step  # slot rows - n now has its n successors
-        j, c = (rows[ready] - self.n_step) % self.cap, cols[ready]
-        self._mark(j, c, self.is_transition[j, c])
-        self.pos[cols] = (rows + 1) % self.cap
-        self.written[cols] += 1
+    def _write(self, c: int, frame, action, reward, terminated, end, is_transition) -> None:
+        """One slot of column ``c``.  Scalar indexing, column by column: a step of CartPole
+        wrote in ~17 us this way against ~67 us with fancy indexing over the columns."""
+        i = int(self.pos[c])
+        self.frames[i, c] = frame
+        self.actions[i, c], self.rewards[i, c] = action, reward
+        self.terminated[i, c], self.episode_end[i, c] = terminated, end
+        self.is_transition[i, c], self.t[i, c] = is_transition, self.ep_t[c]
+        self._mark(i, c, False)  # its successor is not stored yet
+        if self.k > 1 and self.written[c] >= self.cap:  # the oldest slots lost part of their history
+            for back in range(1, self.k):
+                self._mark((i + back) % self.cap, c, False)
+        if self.written[c] >= self.n_step:  # slot i - n now has its n successors
+            j = (i - self.n_step) % self.cap
+            self._mark(j, c, bool(self.is_transition[j, c]))
+        self.pos[c] = (i + 1) % self.cap
+        self.written[c] += 1
 
-    def _mark(self, rows: np.ndarray, cols: np.ndarray, flags) -> None:
-        flags = np.broadcast_to(np.asarray(flags, dtype=bool), np.shape(rows))
-        self.sampleable[rows, cols] = flags
+    def _mark(self, i: int, c: int, flag: bool) -> None:
+        self.sampleable[i, c] = flag
         if self.tree is not None:
-            self.tree.update(rows * self.n_envs + cols, np.where(flags, self.max_priority ** self.alpha, 0.0))
+            self.tree.update(np.array([i * self.n_envs + c]), np.array([self.max_priority ** self.alpha if flag else 0.0]))
 
     # --- sampling -----------------------------------------------------------------------
     def can_sample(self, batch_size: int) -> bool:

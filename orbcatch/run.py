@@ -111,7 +111,7 @@ class Run:
                              "losses/grad_norm": out["grad_norm"], "losses/target_lag": agent.target_lag()}, step)
         self.logger.scalar("charts/SPS", self.sps, step)
         if self.debug is None:
-            self.debug = DebugLogger(self.logger, self.dir, self.cfg.total_steps // 10)
+            self.debug = DebugLogger(self.logger, self.dir, self.cfg.total_steps // 10, self.cfg.total_steps // 50)
         self.debug.log(out, agent, step, obs)
 
     def tick(self, step: int, epsilon: float, sps: float) -> None:

@@ -14,6 +14,7 @@ importance weights scale each sample's loss.  ``terminated`` cuts the bootstrap,
 from __future__ import annotations
 
 import copy
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -21,6 +22,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
+from orbcatch.agents.flat_params import flatten_parameters
 from orbcatch.replay import ReplayBatch
 
 LOSSES = ("huber", "mse")
@@ -42,6 +44,20 @@ def td_target(rewards: torch.Tensor, dones: torch.Tensor, discounts: torch.Tenso
     return rewards + discounts * (1.0 - dones) * bootstrap
 
 
+def epsilon_greedy(greedy: Callable[[], np.ndarray], n: int, n_actions: int, epsilon: float,
+                   rng: np.random.Generator) -> np.ndarray:
+    """For each of ``n`` envs: a uniform random action with probability epsilon, else the
+    greedy ``argmax_a Q(s, a)`` from ``greedy()`` -- called only if some env exploits, so a
+    fully random step (epsilon = 1 at the start) costs no forward pass."""
+    explore = rng.random(n) < epsilon
+    if explore.all():
+        return rng.integers(0, n_actions, n)
+    actions = greedy()
+    if explore.any():
+        actions[explore] = rng.integers(0, n_actions, int(explore.sum()))
+    return actions
+
+
 class DQNAgent:
     """Online network theta, target network theta^-, optimiser; act / update / sync_target."""
 
@@ -57,13 +73,16 @@ class DQNAgent:
         self.q_network = q_network.to(self.device)
         self.target_network = copy.deepcopy(q_network).to(self.device)
         self.target_network.requires_grad_(False)
+        self._sync_pairs = list(zip([*self.target_network.parameters(), *self.target_network.buffers()],
+                                    [*self.q_network.parameters(), *self.q_network.buffers()]))
         self.n_actions, self.gamma, self.loss_name = n_actions, gamma, loss
+        self.loss_fn = F.smooth_l1_loss if loss == "huber" else F.mse_loss
         self.max_grad_norm, self.double_dqn, self.tau = max_grad_norm, double_dqn, tau
-        params = self.q_network.parameters()
-        # fused Adam: one kernel for all parameters instead of ~8 tensor ops per parameter
-        # (the per-parameter loop was ~20% of a CartPole update, cProfile of the loop)
-        self.optimizer = (torch.optim.Adam(params, lr=lr, eps=adam_eps, fused=True) if optimizer == "adam"
-                          else torch.optim.RMSprop(params, lr=lr, alpha=0.95, eps=0.01, centered=True))
+        # theta as one flat vector (agents/flat_params.py), and fused Adam on it: zeroing, clipping
+        # and the optimiser step are one tensor op each instead of a loop over the layers' tensors
+        self.theta = flatten_parameters(self.q_network)
+        self.optimizer = (torch.optim.Adam([self.theta], lr=lr, eps=adam_eps, fused=True) if optimizer == "adam"
+                          else torch.optim.RMSprop([self.theta], lr=lr, alpha=0.95, eps=0.01, centered=True))
         self.rng = np.random.default_rng(seed)
         self.updates = 0
 
@@ -75,12 +94,7 @@ class DQNAgent:
 
     def act(self, obs: np.ndarray, epsilon: float) -> np.ndarray:
         """epsilon-greedy: a random action with probability epsilon, else argmax_a Q(s, a)."""
-        n = len(obs)
-        explore = self.rng.random(n) < epsilon
-        actions = self.rng.integers(0, self.n_actions, n)
-        if not explore.all():
-            actions = np.where(explore, actions, self.q_values(obs).argmax(axis=1))
-        return actions
+        return epsilon_greedy(lambda: self.q_values(obs).argmax(axis=1), len(obs), self.n_actions, epsilon, self.rng)
 
     # --- learning -----------------------------------------------------------------------
     def update(self, batch: ReplayBatch) -> dict[str, Any]:
@@ -99,46 +113,65 @@ class DQNAgent:
         obs = torch.as_tensor(batch.obs, device=dev)
         next_obs = torch.as_tensor(batch.next_obs, device=dev)
         actions = torch.as_tensor(batch.actions, device=dev).unsqueeze(1)
-        rewards, dones, discounts, weights = (torch.as_tensor(x, device=dev) for x in
-                                              (batch.rewards, batch.dones, batch.discounts, batch.weights))
+        rewards, dones, discounts = (torch.as_tensor(x, device=dev) for x in
+                                     (batch.rewards, batch.dones, batch.discounts))
+        # uniform replay: all weights are 1, so the plain mean loss (two autograd nodes fewer)
+        weights = None if np.all(batch.weights == 1.0) else torch.as_tensor(batch.weights, device=dev)
         with torch.no_grad():
             next_q_target = self.target_network(next_obs)  # (n_updates * batch, n_actions)
-        out: dict[str, Any] = {}
+            # DQN's targets depend on theta^- only: all of the burst's at once; Double DQN's
+            # argmax uses the online theta, which changes each step: slice by slice
+            targets = None if self.double_dqn else td_target(rewards, dones, discounts, next_q_target)
+        obs_k, actions_k = obs.split(size), actions.split(size)  # views: the k-th minibatch
+        targets_k = None if targets is None else targets.split(size)
+        weights_k = [None] * n_updates if weights is None else weights.split(size)
         for k in range(n_updates):
-            s = slice(k * size, (k + 1) * size)
-            with torch.no_grad():
-                next_q_online = self.q_network(next_obs[s]) if self.double_dqn else None
-                y = td_target(rewards[s], dones[s], discounts[s], next_q_target[s], next_q_online)
-            out = self._gradient_step(obs[s], actions[s], y, weights[s])
-            if not torch.isfinite(out["td_loss"]):
-                break  # the caller stops the run
-        return out
+            if targets_k is None:  # Double DQN
+                s = slice(k * size, (k + 1) * size)
+                with torch.no_grad():
+                    y = td_target(rewards[s], dones[s], discounts[s], next_q_target[s], self.q_network(next_obs[s]))
+            else:
+                y = targets_k[k]
+            loss, q, grad_norm = self._gradient_step(obs_k[k], actions_k[k], y, weights_k[k])
+        # the last step's figures (a NaN anywhere in the burst carries through to them)
+        return {"td_loss": loss.detach(), "q_values": q.mean(), "grad_norm": grad_norm, "td_errors": y - q}
 
     def _gradient_step(self, obs: torch.Tensor, actions: torch.Tensor, y: torch.Tensor,
-                       weights: torch.Tensor) -> dict[str, Any]:
+                       weights: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor, float]:
+        """One step on L(theta); returns the loss, Q(s, a; theta) (detached) and ||grad L||."""
         q = self.q_network(obs).gather(1, actions).squeeze(1)  # Q(s, a; theta), (batch,)
-        td_error = y - q
-        per_sample = (F.smooth_l1_loss(q, y, reduction="none") if self.loss_name == "huber"
-                      else F.mse_loss(q, y, reduction="none"))
-        loss = (weights * per_sample).mean()
-        self.optimizer.zero_grad(set_to_none=True)
+        if weights is None:
+            loss = self.loss_fn(q, y)
+        else:  # prioritized replay: importance weights w_i scale each sample's loss
+            loss = (weights * self.loss_fn(q, y, reduction="none")).mean()
+        self.theta.grad.zero_()  # not zero_grad(set_to_none=True): the layers' .grad are views of it
         loss.backward()
-        grad_norm = (nn.utils.clip_grad_norm_(self.q_network.parameters(), self.max_grad_norm)
-                     if self.max_grad_norm else _grad_norm(self.q_network))
+        grad_norm = self._clip_gradient()
         self.optimizer.step()
         self.updates += 1
-        return {"td_loss": loss.detach(), "q_values": q.detach().mean(), "grad_norm": grad_norm.detach(),
-                "td_errors": td_error.detach()}
+        return loss, q.detach(), grad_norm
+
+    @torch.no_grad()
+    def _clip_gradient(self) -> float:
+        """g <- g min(1, c / ||g||) with c = max_grad_norm (Pascanu et al. 2013); returns ||g||.
+
+        ``clip_grad_norm_``'s formula on the one flat gradient, with the comparison in Python:
+        the scaling runs only when ||g|| > c (the library's tensor ops each time cost ~80 us of
+        a ~900 us CartPole update)."""
+        norm = float(torch.linalg.vector_norm(self.theta.grad))
+        if self.max_grad_norm and norm > self.max_grad_norm:
+            self.theta.grad.mul_(self.max_grad_norm / (norm + 1e-6))
+        return norm
 
     @torch.no_grad()
     def sync_target(self, tau: float | None = None) -> None:
         """theta^- <- tau theta + (1 - tau) theta^-  (tau = 1: the hard copy of the slide)."""
         tau = self.tau if tau is None else tau
-        if tau >= 1.0:
-            self.target_network.load_state_dict(self.q_network.state_dict())
-            return
-        for target, online in zip(self.target_network.parameters(), self.q_network.parameters()):
-            target.lerp_(online, tau)
+        for target, online in self._sync_pairs:  # tensor by tensor: load_state_dict costs ~10x more
+            if tau >= 1.0 or not target.is_floating_point():
+                target.copy_(online)
+            else:
+                target.lerp_(online, tau)
 
     def target_lag(self) -> float:
         """||theta - theta^-||_2: 0 right after a hard sync, growing between syncs."""
@@ -159,7 +192,3 @@ class DQNAgent:
         self.rng.bit_generator.state = state["rng"]
         self.updates = int(state["updates"])
 
-
-def _grad_norm(module: nn.Module) -> torch.Tensor:
-    grads = [p.grad.norm() for p in module.parameters() if p.grad is not None]
-    return torch.stack(grads).norm() if grads else torch.zeros(())
