@@ -40,7 +40,9 @@ METRICS = ("sps", "updates_per_s", "final_return_mean", "steps_to_threshold", "e
 COMMON = ["progress=false", "torch_threads=1", "eval.video=false", "checkpoint.every_steps=0"]
 # env presets: the overrides of every agent, the per-agent extras, the full budget
 ENVS: dict[str, dict[str, Any]] = {
-    "cartpole": {"overrides": ["env=cartpole", "eval.every_steps=2500"], "steps": 50000,
+    # CartPole: the rl-baselines3-zoo settings (conf/env/cartpole.yaml) with SB3's default MlpPolicy
+    # net [64, 64]; --set model.hidden_sizes=[256,256] gives the zoo's own, matmul-bound net
+    "cartpole": {"overrides": ["env=cartpole", "eval.every_steps=2500", "model.hidden_sizes=[64,64]"], "steps": 50000,
                  "nfq": ["agent.hidden_sizes=[64,64]"]},  # growth=0.1 never reached 475 (seed 0, 62 fits)
     "level1_pixels": {"overrides": ["env=level1", "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
                       "nfq": ["agent.epochs=20", "agent.growth=0.5", "agent.chunk=2048"]},
@@ -63,20 +65,22 @@ def machine() -> str:
             f"{platform.python_version()}, torch {torch.__version__}; load average at the end {load}; torch_threads=1")
 
 
-def job_overrides(env: str, agent: str, seed: int, steps: int, quick: bool) -> list[str]:
+def job_overrides(env: str, agent: str, seed: int, steps: int, quick: bool, extra_set: list[str] = ()) -> list[str]:
     preset = ENVS[env]
     extra = preset.get("nfq", []) if agent == "nfq" else []
     if quick:
         extra = extra + QUICK["extra"] + QUICK["nfq" if agent == "nfq" else "online"]
-    return [f"agent={agent}", *preset["overrides"], *COMMON, f"seed={seed}", f"total_steps={steps}", *extra]
+    return [f"agent={agent}", *preset["overrides"], *COMMON, f"seed={seed}", f"total_steps={steps}", *extra,
+            *extra_set]
 
 
-def run_job(out: Path, env: str, agent: str, seed: int, steps: int, quick: bool) -> dict[str, Any]:
+def run_job(out: Path, env: str, agent: str, seed: int, steps: int, quick: bool,
+            extra_set: list[str] = ()) -> dict[str, Any]:
     run_dir = out / "runs" / f"{env}_{agent}_seed{seed}"
     job_json = run_dir.with_suffix(".json")
     run_dir.parent.mkdir(parents=True, exist_ok=True)
     cmd = [sys.executable, "-m", "benchmarks.job", str(job_json), str(run_dir),
-           *job_overrides(env, agent, seed, steps, quick)]
+           *job_overrides(env, agent, seed, steps, quick, extra_set)]
     start = time.perf_counter()
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     if done.returncode != 0:
@@ -138,6 +142,26 @@ def write_report(out: Path, env: str, rows: list[dict[str, Any]], results: list[
                      ("seed", "iteration", "env_steps", "patterns", "fit_seconds"))
 
 
+def preflight(env: str, agents: list[str], steps: int, quick: bool, extra_set: list[str]) -> None:
+    """Compose and check every agent's config here, so that a bad ``--set`` stops the benchmark
+    with one line before the first run (not minutes later, in a job's traceback)."""
+    from hydra import compose, initialize_config_dir
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    from orbcatch.config_checks import ConfigError, check_common, check_dqn
+
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        for agent in agents:
+            try:
+                cfg = compose("config", overrides=job_overrides(env, agent, 0, steps, quick, extra_set))
+                check_common(cfg)
+                if agent != "nfq":
+                    check_dqn(cfg)
+            except (HydraException, OmegaConfBaseException, ConfigError) as err:
+                raise SystemExit(f"benchmarks.agents: {agent}: {str(err).splitlines()[0]}") from None
+
+
 def main(argv: list[str] | None = None) -> Path:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--env", choices=sorted(ENVS), default="cartpole")
@@ -146,9 +170,15 @@ def main(argv: list[str] | None = None) -> Path:
     parser.add_argument("--steps", type=int, default=None, help="env steps per run (default: the preset's)")
     parser.add_argument("--quick", action="store_true", help=f"{QUICK['steps']} steps, 2 seeds: a smoke run")
     parser.add_argument("--out", type=Path, default=None)
+    parser.add_argument("--set", nargs="+", default=[], metavar="KEY=VALUE",
+                        help="Hydra overrides for every job, e.g. model.hidden_sizes=[256,256]")
     args = parser.parse_args(argv)
+    bad = [o for o in args.set if "=" not in o]
+    if bad:
+        parser.error(f"--set {bad[0]!r}: allowed: Hydra overrides KEY=VALUE")
     steps = args.steps or (QUICK["steps"] if args.quick else ENVS[args.env]["steps"])
     seeds = args.seeds or (QUICK["seeds"] if args.quick else [0, 1, 2])
+    preflight(args.env, args.agents, steps, args.quick, args.set)  # bad overrides: one line, before any run
     out = args.out or ROOT / "outputs" / "benchmark" / f"{datetime.now():%Y-%m-%d_%H-%M-%S}_{args.env}"
     out.mkdir(parents=True, exist_ok=True)
     command = "python -m benchmarks.agents " + " ".join(argv if argv is not None else sys.argv[1:])
@@ -156,7 +186,7 @@ def main(argv: list[str] | None = None) -> Path:
     results, rows = [], []
     for seed in seeds:  # seed-major: the agents of a comparison run back to back
         for agent in args.agents:
-            result = run_job(out, args.env, agent, seed, steps, args.quick)
+            result = run_job(out, args.env, agent, seed, steps, args.quick, args.set)
             results.append(result)
             rows.append(row(result, args.env))
             write_report(out, args.env, rows, results, command)  # partial results survive a kill

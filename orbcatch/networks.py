@@ -71,6 +71,9 @@ class ConvQNetwork(nn.Module):
         with torch.no_grad():
             n_features = self.torso(torch.zeros(1, c, h, w)).shape[1]
         self.head = QHead(n_features, hidden, n_actions, dueling)
+        # channels_last (NHWC): oneDNN's preferred layout on CPU; forward+backward of small_cnn
+        # on a batch of 32 64x64x4 stacks took 9.5 ms instead of 13.8 ms (the same numbers)
+        self.to(memory_format=torch.channels_last)
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
         x = obs.float() / 255.0  # uint8 in, scaled inside
@@ -78,6 +81,7 @@ class ConvQNetwork(nn.Module):
             x = x.unsqueeze(1)
         elif self.permute:
             x = x.permute(0, 3, 1, 2)
+        x = x.contiguous(memory_format=torch.channels_last)
         return self.head(self.torso(x))  # (batch, n_actions)
 
 

@@ -7,8 +7,8 @@ from torch import nn
 from torch.nn import functional as F
 
 from orbcatch.agents.dqn import DQNAgent
-from orbcatch.agents.flat_params import flatten_parameters
-from orbcatch.networks import mlp
+from orbcatch.agents.flat_params import ALIGN, flatten_parameters
+from orbcatch.networks import mlp, small_cnn
 
 
 def _data(seed=0):
@@ -21,16 +21,34 @@ def test_parameters_become_views_of_theta_and_backward_fills_theta_grad():
     net = mlp((4,), 2, (8, 8))
     reference = copy.deepcopy(net)
     theta = flatten_parameters(net)
-    assert theta.numel() == sum(p.numel() for p in reference.parameters()) == 4 * 8 + 8 + 8 * 8 + 8 + 8 * 2 + 2
+    sizes = [4 * 8, 8, 8 * 8, 8, 8 * 2, 2]
+    assert [p.numel() for p in net.parameters()] == sizes
+    assert theta.numel() == sum(-(-n // ALIGN) * ALIGN for n in sizes) == 160  # each tensor 64-byte aligned
+    assert all(p.data_ptr() % 64 == 0 for p in net.parameters())
     s, a, y = _data()
     torch.testing.assert_close(net(s), reference(s), rtol=0, atol=0)  # same function
     for model in (net, reference):
         F.smooth_l1_loss(model(s).gather(1, a).squeeze(1), y).backward()
-    flat_reference = torch.cat([p.grad.reshape(-1) for p in reference.parameters()])
-    torch.testing.assert_close(theta.grad, flat_reference, rtol=0, atol=0)
+    for ours, theirs in zip(net.parameters(), reference.parameters()):
+        assert ours.grad.untyped_storage().data_ptr() == theta.grad.untyped_storage().data_ptr()
+        torch.testing.assert_close(ours.grad, theirs.grad, rtol=0, atol=0)
+    grad_norm = torch.linalg.vector_norm(torch.cat([p.grad.reshape(-1) for p in reference.parameters()]))
+    torch.testing.assert_close(torch.linalg.vector_norm(theta.grad), grad_norm)  # the padding adds 0
     with torch.no_grad():
         theta[0] = 42.0  # writing theta writes the layer's weight
     assert float(net.hidden[0].weight.detach()[0, 0]) == 42.0
+
+
+def test_a_channels_last_conv_keeps_its_layout_and_values():
+    torch.manual_seed(0)
+    net = small_cnn((4, 64, 64), 3)
+    reference = copy.deepcopy(net)
+    flatten_parameters(net)
+    weight = net.torso[0].weight
+    assert weight.is_contiguous(memory_format=torch.channels_last)
+    torch.testing.assert_close(weight, reference.torso[0].weight, rtol=0, atol=0)
+    obs = torch.randint(0, 256, (2, 4, 64, 64), dtype=torch.uint8)
+    torch.testing.assert_close(net(obs), reference(obs), rtol=0, atol=0)
 
 
 def test_our_update_equals_torch_adam_and_clip_grad_norm_per_tensor():

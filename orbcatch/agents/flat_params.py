@@ -15,6 +15,8 @@ from __future__ import annotations
 import torch
 from torch import nn
 
+ALIGN = 16  # elements: 64 bytes of float32
+
 
 def flatten_parameters(module: nn.Module) -> nn.Parameter:
     """Move the trainable parameters of ``module`` into one flat Parameter; returns it.
@@ -24,12 +26,14 @@ def flatten_parameters(module: nn.Module) -> nn.Parameter:
     never ``set_to_none`` (that would cut the views).  Call it after ``module.to(device)``.
     """
     params = [p for p in module.parameters() if p.requires_grad]
-    theta = nn.Parameter(torch.cat([p.detach().reshape(-1) for p in params]))
-    theta.grad = torch.zeros_like(theta)
-    offset = 0
-    for p in params:
-        n = p.numel()
-        p.data = theta.data[offset:offset + n].view_as(p)
-        p.grad = theta.grad[offset:offset + n].view_as(p)
-        offset += n
+    starts, end = [], 0
+    for p in params:  # each tensor starts on a 64-byte boundary: oneDNN copies unaligned weights
+        starts.append(end)
+        end = -(-(end + p.numel()) // ALIGN) * ALIGN
+    theta = nn.Parameter(torch.zeros(end, dtype=params[0].dtype, device=params[0].device))
+    theta.grad = torch.zeros_like(theta)  # the padding's gradient stays 0, so Adam leaves it at 0
+    for p, start in zip(params, starts):  # views keep the strides (a channels_last conv stays one)
+        view = theta.data[start:start + p.numel()].as_strided(p.shape, p.stride())
+        view.copy_(p.detach())
+        p.data, p.grad = view, theta.grad[start:start + p.numel()].as_strided(p.shape, p.stride())
     return theta
