@@ -139,7 +139,9 @@ class Run:
     def evaluate(self, agent: Any, step: int, video: bool = False) -> dict[str, Any]:
         e = self.cfg.eval
         recorder = QValueRecorder(agent) if video and hasattr(agent, "q_values") else None
-        result = evaluate(lambda obs: agent.act(obs, e.epsilon), self.env_factory, e.episodes, e.seed, video, recorder)
+        rng = np.random.default_rng(e.seed)  # its own draws: evaluating never shifts training's
+        result = evaluate(lambda obs: agent.act(obs, e.epsilon, rng), self.env_factory, e.episodes, e.seed, video,
+                          recorder)
         if recorder is not None:  # Q(s, a) of each action beside each frame of the video
             names = action_names(self.cfg.env.get("family"), len(recorder.q_values[0]))
             result["frames"] = recorder.annotate(result["frames"], names)

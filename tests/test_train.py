@@ -118,6 +118,22 @@ def test_two_runs_with_the_same_seed_are_identical(tmp_path):
         assert value.equal(results[1][1][key])
 
 
+@pytest.mark.parametrize("agent", ["dqn", "sb3_dqn"])
+def test_evaluating_more_often_leaves_training_unchanged(tmp_path, agent):
+    """The evaluation draws from its own generator (also with eval.epsilon > 0): the weights
+    after 600 steps are the same whether the run was evaluated 2 or 6 times."""
+    weights = []
+    for name, every in (("few", 300), ("many", 100)):
+        train(compose_cfg([*TINY_CARTPOLE, f"agent={agent}", f"eval.every_steps={every}", "eval.epsilon=0.1"],
+                          tmp_path / name))
+        state = load_checkpoint(tmp_path / name)["agent"]
+        weights.append(state.get("q_network", state.get("policy")))
+        assert len(json.loads((tmp_path / name / "eval.json").read_text())["history"]) == 600 // every
+    assert weights[0].keys() == weights[1].keys() and len(weights[0]) >= 4
+    for key, value in weights[0].items():
+        assert value.equal(weights[1][key]), key
+
+
 @pytest.mark.parametrize("override, match", [
     ("agent.lr=-0.001", "agent.lr = -0.001 is out of range; allowed: > 0"),
     ("agent.batch_size=5000", "agent.batch_size = 5000 is larger than agent.buffer_size = 1000"),

@@ -48,7 +48,10 @@ def epsilon_greedy(greedy: Callable[[], np.ndarray], n: int, n_actions: int, eps
                    rng: np.random.Generator) -> np.ndarray:
     """For each of ``n`` envs: a uniform random action with probability epsilon, else the
     greedy ``argmax_a Q(s, a)`` from ``greedy()`` -- called only if some env exploits, so a
-    fully random step (epsilon = 1 at the start) costs no forward pass."""
+    fully random step (epsilon = 1 at the start) costs no forward pass, and a greedy one
+    (epsilon = 0, evaluation) draws nothing from ``rng``."""
+    if epsilon <= 0.0:
+        return greedy()
     explore = rng.random(n) < epsilon
     if explore.all():
         return rng.integers(0, n_actions, n)
@@ -92,9 +95,12 @@ class DQNAgent:
         """Q(s, .; theta) for a batch of observations: (batch, n_actions)."""
         return self.q_network(torch.as_tensor(obs, device=self.device)).cpu().numpy()
 
-    def act(self, obs: np.ndarray, epsilon: float) -> np.ndarray:
-        """epsilon-greedy: a random action with probability epsilon, else argmax_a Q(s, a)."""
-        return epsilon_greedy(lambda: self.q_values(obs).argmax(axis=1), len(obs), self.n_actions, epsilon, self.rng)
+    def act(self, obs: np.ndarray, epsilon: float, rng: np.random.Generator | None = None) -> np.ndarray:
+        """epsilon-greedy: a random action with probability epsilon, else argmax_a Q(s, a).
+
+        ``rng``: the evaluation's own generator, so that evaluating leaves training's draws alone."""
+        return epsilon_greedy(lambda: self.q_values(obs).argmax(axis=1), len(obs), self.n_actions, epsilon,
+                              self.rng if rng is None else rng)
 
     # --- learning -----------------------------------------------------------------------
     def update(self, batch: ReplayBatch) -> dict[str, Any]:

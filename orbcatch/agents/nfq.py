@@ -36,6 +36,7 @@ from omegaconf import DictConfig, OmegaConf, open_dict
 from torch import nn
 
 from orbcatch import builders
+from orbcatch.agents.dqn import epsilon_greedy
 from orbcatch.agents.pattern_set import PatternSet
 
 
@@ -100,14 +101,10 @@ class NFQAgent:
     def q_values(self, obs: np.ndarray) -> np.ndarray:
         return self.q_network(torch.as_tensor(obs, device=self.device)).cpu().numpy()  # (batch, n_actions)
 
-    def act(self, obs: np.ndarray, epsilon: float) -> np.ndarray:
+    def act(self, obs: np.ndarray, epsilon: float, rng: np.random.Generator | None = None) -> np.ndarray:
         """epsilon-greedy on Q (argmax of rewards-to-go, argmin of costs-to-go)."""
-        n = len(obs)
-        explore = self.rng.random(n) < epsilon
-        actions = self.rng.integers(0, self.n_actions, n)
-        if not explore.all():
-            actions = np.where(explore, actions, (self.sign * self.q_values(obs)).argmax(axis=1))
-        return actions
+        return epsilon_greedy(lambda: (self.sign * self.q_values(obs)).argmax(axis=1), len(obs), self.n_actions,
+                              epsilon, self.rng if rng is None else rng)
 
     def _patterns(self, patterns: PatternSet) -> tuple[Callable[[np.ndarray], torch.Tensor], torch.Tensor, torch.Tensor]:
         """(gather(idx) -> states, actions, targets) over D plus the hint-to-goal patterns."""

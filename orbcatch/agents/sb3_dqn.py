@@ -34,6 +34,7 @@ from gymnasium import spaces
 from omegaconf import DictConfig, OmegaConf
 from torch import nn
 
+from orbcatch.agents.dqn import epsilon_greedy
 from orbcatch.agents.episode_info import as_final_info
 
 log = logging.getLogger("orbcatch")
@@ -128,15 +129,14 @@ class SB3Agent:
         self.model, self.rng = model, np.random.default_rng(seed)
         self.n_actions = int(model.action_space.n)
 
+    def act(self, obs: np.ndarray, epsilon: float, rng: np.random.Generator | None = None) -> np.ndarray:
+        return epsilon_greedy(lambda: self.greedy(obs), len(obs), self.n_actions, epsilon,
+                              self.rng if rng is None else rng)
+
     @torch.no_grad()
-    def act(self, obs: np.ndarray, epsilon: float) -> np.ndarray:
-        n = len(obs)
-        explore = self.rng.random(n) < epsilon
-        actions = self.rng.integers(0, self.n_actions, n)
-        if not explore.all():
-            q = self.model.q_net(torch.as_tensor(obs, device=self.model.device))  # (batch, n_actions)
-            actions = np.where(explore, actions, q.argmax(dim=1).cpu().numpy())
-        return actions
+    def greedy(self, obs: np.ndarray) -> np.ndarray:
+        q = self.model.q_net(torch.as_tensor(obs, device=self.model.device))  # (batch, n_actions)
+        return q.argmax(dim=1).cpu().numpy()
 
     def target_lag(self) -> float:
         with torch.no_grad():
