@@ -20,6 +20,7 @@ import argparse
 import json
 import os
 import platform
+import shutil
 import subprocess
 import sys
 import time
@@ -43,7 +44,9 @@ ENVS: dict[str, dict[str, Any]] = {
     # CartPole: the rl-baselines3-zoo settings (conf/env/cartpole.yaml) with SB3's default MlpPolicy
     # net [64, 64]; --set model.hidden_sizes=[256,256] gives the zoo's own, matmul-bound net
     "cartpole": {"overrides": ["env=cartpole", "eval.every_steps=2500", "model.hidden_sizes=[64,64]"], "steps": 50000,
-                 "nfq": ["agent.hidden_sizes=[64,64]"]},  # growth=0.1 never reached 475 (seed 0, 62 fits)
+                 # growth 0.03: a fit after every episode while |D| < ~700, then after >= 3% new
+                 # patterns -- ~180 fits in 50k steps; one fit per episode (growth 0) took > 30 min
+                 "nfq": ["agent.hidden_sizes=[64,64]", "agent.growth=0.03"]},
     "level1_pixels": {"overrides": ["env=level1", "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
                       "nfq": ["agent.epochs=20", "agent.growth=0.5", "agent.chunk=2048"]},
     "level1_state": {"overrides": ["env=level1", "env.kwargs.obs_type=state", "model=mlp", "preprocess=none",
@@ -79,8 +82,14 @@ def run_job(out: Path, env: str, agent: str, seed: int, steps: int, quick: bool,
     run_dir = out / "runs" / f"{env}_{agent}_seed{seed}"
     job_json = run_dir.with_suffix(".json")
     run_dir.parent.mkdir(parents=True, exist_ok=True)
-    cmd = [sys.executable, "-m", "benchmarks.job", str(job_json), str(run_dir),
-           *job_overrides(env, agent, seed, steps, quick, extra_set)]
+    overrides = job_overrides(env, agent, seed, steps, quick, extra_set)
+    if job_json.exists():  # the same --out again: a finished job with the same overrides is kept
+        result = json.loads(job_json.read_text())
+        if result.get("overrides") == overrides:
+            print(f"  {agent:8s} seed {seed}: kept from {job_json}", flush=True)
+            return result
+    shutil.rmtree(run_dir, ignore_errors=True)  # a stale run dir would be skipped as finished
+    cmd = [sys.executable, "-m", "benchmarks.job", str(job_json), str(run_dir), *overrides]
     start = time.perf_counter()
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     if done.returncode != 0:

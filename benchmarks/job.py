@@ -72,6 +72,7 @@ def main(out_json: str, run_dir: str, overrides: list[str]) -> None:
     result["eval_seconds"] = float(evals[-1]) if len(evals) else 0.0
     result["train_seconds"] = result["wall_seconds"] - result["eval_seconds"]
     result["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # Linux: KiB
+    result["overrides"] = list(overrides)
     Path(out_json).write_text(json.dumps(result))
 
 
