@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 import pytest
@@ -49,3 +50,21 @@ def test_quick_mode_writes_all_four_artefacts(tmp_path):
         assert (out / name).stat().st_size > 10_000
     fits = report.read_csv(out / "nfq_fit.csv")
     assert fits and fits[-1]["patterns"] == 300
+
+    # the same --out again keeps the finished jobs (same overrides) and reruns a changed one
+    job = out / "runs" / "cartpole_sb3_dqn_seed0.json"
+    stamp = job.stat().st_mtime_ns
+    again = bench.main(["--quick", "--seeds", "0", "--steps", "300", "--agents", "dqn", "sb3_dqn", "--out", str(out),
+                        "--set", "agent.lr=0.001"])
+    assert job.stat().st_mtime_ns != stamp  # --set changed its overrides: run again
+    stamp = job.stat().st_mtime_ns
+    bench.main(["--quick", "--seeds", "0", "--steps", "300", "--agents", "sb3_dqn", "--out", str(again),
+                "--set", "agent.lr=0.001"])
+    assert job.stat().st_mtime_ns == stamp  # identical: kept
+    assert json.loads(job.read_text())["overrides"][-1] == "agent.lr=0.001"
+
+
+def test_bad_overrides_stop_the_benchmark_with_one_line_before_any_run(tmp_path):
+    with pytest.raises(SystemExit, match="agent.lr = -1 is out of range; allowed: > 0"):
+        bench.main(["--quick", "--set", "agent.lr=-1", "--out", str(tmp_path / "b")])
+    assert not (tmp_path / "b").exists()  # nothing was started or written

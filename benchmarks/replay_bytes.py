@@ -1,0 +1,45 @@
+"""Replay memory per transition, ours against SB3's ``ReplayBuffer``, for the same pixel pipeline.
+
+    python -m benchmarks.replay_bytes                      # 84x84 gray, stack of 4 (the Nature DQN input)
+    python -m benchmarks.replay_bytes preprocess=gray64_stack4
+
+Builds both memories for ``agent.buffer_size`` transitions (default 1,000 here: the figure is per
+transition, so the size does not matter) of OrbCatch level 1 and prints bytes per transition and
+the ratio to one 84x84 frame (7,056 bytes; the issue's bound is 1.1 x that).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import torch
+from hydra import compose, initialize_config_dir
+
+from orbcatch import builders
+from orbcatch.agents.sb3_dqn import build_model, replay_bytes_per_transition
+
+CONF = Path(__file__).resolve().parents[1] / "conf"
+
+
+def main(overrides: list[str]) -> dict[str, float]:
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("config", overrides=["agent=sb3_dqn", "env=level1", "preprocess=gray84_stack4",
+                                           "agent.buffer_size=1000", *overrides])
+    venv = DummyVecEnv([builders.env_factory(cfg)])
+    space = venv.observation_space
+    ours = builders.replay_memory(cfg, space, 1).bytes_per_transition
+    theirs = replay_bytes_per_transition(build_model(cfg, venv, torch.device("cpu"), warn=False))
+    frame = 84 * 84
+    print(f"observation {space.shape} {space.dtype}, buffer of {cfg.agent.buffer_size:,} transitions")
+    print(f"  ours (orbcatch.replay.ReplayMemory): {ours:9,.0f} bytes per transition = {ours / frame:.3f} x 7,056")
+    print(f"  SB3 ReplayBuffer:                   {theirs:9,.0f} bytes per transition = {theirs / frame:.3f} x 7,056")
+    print(f"  SB3 / ours: {theirs / ours:.1f}x")
+    venv.close()
+    return {"ours": ours, "sb3": theirs}
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
