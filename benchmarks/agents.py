@@ -44,9 +44,10 @@ ENVS: dict[str, dict[str, Any]] = {
     # CartPole: the rl-baselines3-zoo settings (conf/env/cartpole.yaml) with SB3's default MlpPolicy
     # net [64, 64]; --set model.hidden_sizes=[256,256] gives the zoo's own, matmul-bound net
     "cartpole": {"overrides": ["env=cartpole", "eval.every_steps=2500", "model.hidden_sizes=[64,64]"], "steps": 50000,
-                 # growth 0.03: a fit after every episode while |D| < ~700, then after >= 3% new
-                 # patterns -- ~180 fits in 50k steps; one fit per episode (growth 0) took > 30 min
-                 "nfq": ["agent.hidden_sizes=[64,64]", "agent.growth=0.03"]},
+                 # NFQ fits after every episode (growth 0, Riedmiller's loop): ~13 min per seed here.
+                 # growth=0.03 (a fit per >= 3% new patterns) took ~5 min but reached 475 later
+                 # (28k, 50k, never) -- fewer fits per env step cost data efficiency
+                 "nfq": ["agent.hidden_sizes=[64,64]"]},
     "level1_pixels": {"overrides": ["env=level1", "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
                       "nfq": ["agent.epochs=20", "agent.growth=0.5", "agent.chunk=2048"]},
     "level1_state": {"overrides": ["env=level1", "env.kwargs.obs_type=state", "model=mlp", "preprocess=none",
