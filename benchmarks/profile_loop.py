@@ -12,10 +12,12 @@ and prints seconds, calls and microseconds per env step and per call.
 from __future__ import annotations
 
 import collections
+import json
 import os
 import sys
 import tempfile
 import time
+from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
@@ -52,7 +54,7 @@ def main(overrides: list[str]) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         job.main(f"{tmp}/job.json", f"{tmp}/run", ["agent=dqn", "progress=false", "torch_threads=1",
                                                     "eval.video=false", "checkpoint.every_steps=0", *overrides])
-        result = job.json.loads(open(f"{tmp}/job.json").read())
+        result = json.loads(Path(tmp, "job.json").read_text())
     steps = result["env_steps"]
     print(f"{steps:,} env steps, {result['train_seconds']:.1f} s training: "
           f"{result['train_seconds'] / steps * 1e6:.0f} us per env step (evaluations left out)")

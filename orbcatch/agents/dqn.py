@@ -78,7 +78,7 @@ class DQNAgent:
         self.target_network.requires_grad_(False)
         self._sync_pairs = list(zip([*self.target_network.parameters(), *self.target_network.buffers()],
                                     [*self.q_network.parameters(), *self.q_network.buffers()]))
-        self.n_actions, self.gamma, self.loss_name = n_actions, gamma, loss
+        self.n_actions, self.gamma = n_actions, gamma
         self.loss_fn = F.smooth_l1_loss if loss == "huber" else F.mse_loss
         self.max_grad_norm, self.double_dqn, self.tau = max_grad_norm, double_dqn, tau
         # theta as one flat vector (agents/flat_params.py), and fused Adam on it: zeroing, clipping
