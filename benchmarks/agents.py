@@ -48,7 +48,11 @@ ENVS: dict[str, dict[str, Any]] = {
                  # growth=0.03 (a fit per >= 3% new patterns) took ~5 min but reached 475 later
                  # (28k, 50k, never) -- fewer fits per env step cost data efficiency
                  "nfq": ["agent.hidden_sizes=[64,64]"]},
-    "level1_pixels": {"overrides": ["env=level1", "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
+    # level 1 pixels: the main job's settings (conf/agent/dqn_pixels.yaml) less Double DQN, which SB3
+    # lacks: 3-step returns (SB3's n_steps), lr 5e-4, learning from 2k steps.  With 1-step returns
+    # (conf/agent/dqn.yaml) neither agent learned much in 60k steps: no score to compare
+    "level1_pixels": {"overrides": ["env=level1", "agent.n_step=3", "agent.lr=5e-4", "agent.learning_starts=2000",
+                                    "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
                       "nfq": ["agent.epochs=20", "agent.growth=0.5", "agent.chunk=2048"]},
     "level1_state": {"overrides": ["env=level1", "env.kwargs.obs_type=state", "model=mlp", "preprocess=none",
                                    "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,

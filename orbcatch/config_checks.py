@@ -24,6 +24,7 @@ def check_common(cfg: DictConfig) -> None:
     _require(cfg.eval.every_steps >= 0, "eval.every_steps", cfg.eval.every_steps, "an integer >= 0 (0: at the end only)")
     _require(0 <= cfg.eval.epsilon <= 1, "eval.epsilon", cfg.eval.epsilon, "in [0, 1]")
     _require(cfg.checkpoint.every_steps >= 0, "checkpoint.every_steps", cfg.checkpoint.every_steps, "an integer >= 0")
+    _require(isinstance(cfg.get("keep_heap", True), bool), "keep_heap", cfg.get("keep_heap"), "true or false")
 
 
 def check_dqn(cfg: DictConfig) -> None:

@@ -21,6 +21,7 @@ import torch
 from omegaconf import DictConfig, OmegaConf
 
 from orbcatch import builders
+from orbcatch.allocator import keep_heap
 from orbcatch.checkpoint import save_checkpoint
 from orbcatch.debug_tools import DebugLogger, QValueRecorder, action_names
 from orbcatch.evaluation import evaluate
@@ -50,6 +51,8 @@ class Run:
         self.device = resolve_device(cfg.device)
         if cfg.get("torch_threads"):
             torch.set_num_threads(int(cfg.torch_threads))
+        if cfg.get("keep_heap", True):
+            keep_heap()  # glibc: freed memory stays for the next update (orbcatch/allocator.py)
         self.env_factory = builders.env_factory(cfg)
         step0 = resume_state["global_step"] if resume_state else 0
         self.logger = RunLogger(self.dir, cfg.total_steps, cfg.progress, purge_step=step0 or None)

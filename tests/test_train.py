@@ -140,6 +140,7 @@ def test_evaluating_more_often_leaves_training_unchanged(tmp_path, agent):
     ("agent.gamma=1.5", "agent.gamma = 1.5 is out of range"),
     ("total_steps=0", "total_steps = 0 is out of range"),
     ("device=tpu", "device = 'tpu' is unknown"),
+    ("keep_heap=sometimes", "keep_heap = .sometimes. is out of range; allowed: true or false"),
 ])
 def test_bad_values_are_refused_before_training(tmp_path, override, match):
     with pytest.raises((ConfigError, ValueError), match=match):

@@ -90,7 +90,7 @@ class DQNAgent:
         self.updates = 0
 
     # --- acting -------------------------------------------------------------------------
-    @torch.no_grad()
+    @torch.inference_mode()  # no autograd bookkeeping at all (no_grad keeps some): ~4% of a pixel act
     def q_values(self, obs: np.ndarray) -> np.ndarray:
         """Q(s, .; theta) for a batch of observations: (batch, n_actions)."""
         return self.q_network(torch.as_tensor(obs, device=self.device)).cpu().numpy()
