@@ -1,4 +1,4 @@
-"""The agent benchmark: {dqn, sb3_dqn, nfq} x seeds on one env, equal env-step budgets.
+"""The agent benchmark: {dqn, sb3_dqn, nfq, fqi_trees} x seeds on one env, equal env-step budgets.
 
     python -m benchmarks.agents --env cartpole --seeds 0 1 2          # the full CartPole run
     python -m benchmarks.agents --env level1_pixels --agents dqn sb3_dqn
@@ -11,7 +11,7 @@ a slow spell of a shared machine hits every agent alike.  Writes into ``--out``:
 * ``results.csv`` -- a row per run (``COLUMNS``);
 * ``results.md``  -- median [min, max] over seeds per agent, the speed ratios, the machine;
 * ``curves.png``  -- evaluation score vs env steps and vs training wall-clock (mean, 95% interval);
-* ``nfq_fit.png`` / ``nfq_fit.csv`` -- NFQ's seconds per fitting iteration vs pattern-set size.
+* ``nfq_fit.png`` / ``nfq_fit.csv`` -- NFQ's (and tree FQI's) seconds per fitting iteration vs pattern-set size.
 """
 
 from __future__ import annotations
@@ -39,7 +39,9 @@ COLUMNS = ("agent", "env", "seed", "env_steps", "wall_seconds", "sps", "updates_
 METRICS = ("sps", "updates_per_s", "final_return_mean", "steps_to_threshold", "episodes_to_threshold",
            "wall_seconds", "peak_rss_mb", "replay_bytes_per_transition")
 COMMON = ["progress=false", "torch_threads=1", "eval.video=false", "checkpoint.every_steps=0"]
-# env presets: the overrides of every agent, the per-agent extras, the full budget
+BATCH_AGENTS = ("nfq", "fqi_trees")  # fitted Q-iteration: the network (NFQ) or extra-trees
+# env presets: the overrides of every agent, the extras of dqn and sb3_dqn ("online") and of each
+# batch agent, the full budget
 ENVS: dict[str, dict[str, Any]] = {
     # CartPole: the rl-baselines3-zoo settings (conf/env/cartpole.yaml) with SB3's default MlpPolicy
     # net [64, 64]; --set model.hidden_sizes=[256,256] gives the zoo's own, matmul-bound net
@@ -47,19 +49,20 @@ ENVS: dict[str, dict[str, Any]] = {
                  # NFQ fits after every episode (growth 0, Riedmiller's loop): ~13 min per seed here.
                  # growth=0.03 (a fit per >= 3% new patterns) took ~5 min but reached 475 later
                  # (28k, 50k, never) -- fewer fits per env step cost data efficiency
-                 "nfq": ["agent.hidden_sizes=[64,64]"]},
+                 "nfq": ["agent.hidden_sizes=[64,64]"], "fqi_trees": ["agent.growth=0.05"]},
     # level 1 pixels: the main job's settings (conf/agent/dqn_pixels.yaml) less Double DQN, which SB3
     # lacks: 3-step returns (SB3's n_steps), lr 5e-4, learning from 2k steps.  With 1-step returns
     # (conf/agent/dqn.yaml) neither agent learned much in 60k steps: no score to compare
-    "level1_pixels": {"overrides": ["env=level1", "agent.n_step=3", "agent.lr=5e-4", "agent.learning_starts=2000",
-                                    "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
+    "level1_pixels": {"overrides": ["env=level1", "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
+                      "online": ["agent.n_step=3", "agent.lr=5e-4", "agent.learning_starts=2000"],
                       "nfq": ["agent.epochs=20", "agent.growth=0.5", "agent.chunk=2048"]},
     "level1_state": {"overrides": ["env=level1", "env.kwargs.obs_type=state", "model=mlp", "preprocess=none",
                                    "eval.every_steps=10000", "eval.episodes=5"], "steps": 60000,
-                     "nfq": ["agent.hidden_sizes=[64,64]", "agent.growth=0.2"]},
+                     "nfq": ["agent.hidden_sizes=[64,64]", "agent.growth=0.2"], "fqi_trees": ["agent.growth=0.2"]},
 }
 QUICK = {"steps": 1500, "seeds": [0, 1], "extra": ["eval.every_steps=500", "eval.episodes=2"],
-         "online": ["agent.learning_starts=200", "agent.buffer_size=2000"], "nfq": ["agent.epochs=20"]}
+         "online": ["agent.learning_starts=200", "agent.buffer_size=2000"], "nfq": ["agent.epochs=20"],
+         "fqi_trees": ["agent.trees.n_trees=10"]}
 
 
 def machine() -> str:
@@ -75,9 +78,9 @@ def machine() -> str:
 
 def job_overrides(env: str, agent: str, seed: int, steps: int, quick: bool, extra_set: list[str] = ()) -> list[str]:
     preset = ENVS[env]
-    extra = preset.get("nfq", []) if agent == "nfq" else []
+    extra = list(preset.get(agent if agent in BATCH_AGENTS else "online", []))
     if quick:
-        extra = extra + QUICK["extra"] + QUICK["nfq" if agent == "nfq" else "online"]
+        extra += QUICK["extra"] + (QUICK[agent] if agent in BATCH_AGENTS else QUICK["online"])
     return [f"agent={agent}", *preset["overrides"], *COMMON, f"seed={seed}", f"total_steps={steps}", *extra,
             *extra_set]
 
@@ -151,9 +154,9 @@ def write_report(out: Path, env: str, rows: list[dict[str, Any]], results: list[
     (out / "results.md").write_text("\n".join(text) + "\n")
     report.plot_curves(results, out / "curves.png", title=f"{env}: greedy evaluation, mean and 95% interval over seeds")
     fits = [r for r in results if r.get("fit_log")]
-    report.plot_fit_cost([(f"seed {r['seed']}", r["fit_log"]) for r in fits], out / "nfq_fit.png")
-    report.write_csv([{"seed": r["seed"], **f} for r in fits for f in r["fit_log"]], out / "nfq_fit.csv",
-                     ("seed", "iteration", "env_steps", "patterns", "fit_seconds"))
+    report.plot_fit_cost([(f"{r['agent']} seed {r['seed']}", r["fit_log"]) for r in fits], out / "nfq_fit.png")
+    report.write_csv([{"agent": r["agent"], "seed": r["seed"], **f} for r in fits for f in r["fit_log"]],
+                     out / "nfq_fit.csv", ("agent", "seed", "iteration", "env_steps", "patterns", "fit_seconds"))
 
 
 def preflight(env: str, agents: list[str], steps: int, quick: bool, extra_set: list[str]) -> None:
@@ -163,6 +166,8 @@ def preflight(env: str, agents: list[str], steps: int, quick: bool, extra_set: l
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException
 
+    from orbcatch import builders
+    from orbcatch.agents.nfq_loop import check_nfq
     from orbcatch.config_checks import ConfigError, check_common, check_dqn
 
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
@@ -170,7 +175,11 @@ def preflight(env: str, agents: list[str], steps: int, quick: bool, extra_set: l
             try:
                 cfg = compose("config", overrides=job_overrides(env, agent, 0, steps, quick, extra_set))
                 check_common(cfg)
-                if agent != "nfq":
+                if agent in BATCH_AGENTS:
+                    probe = builders.env_factory(cfg)()
+                    check_nfq(cfg, probe.observation_space.shape)
+                    probe.close()
+                else:
                     check_dqn(cfg)
             except (HydraException, OmegaConfBaseException, ConfigError) as err:
                 raise SystemExit(f"benchmarks.agents: {agent}: {str(err).splitlines()[0]}") from None
@@ -179,7 +188,8 @@ def preflight(env: str, agents: list[str], steps: int, quick: bool, extra_set: l
 def main(argv: list[str] | None = None) -> Path:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--env", choices=sorted(ENVS), default="cartpole")
-    parser.add_argument("--agents", nargs="+", default=["dqn", "sb3_dqn", "nfq"], choices=["dqn", "sb3_dqn", "nfq"])
+    parser.add_argument("--agents", nargs="+", default=["dqn", "sb3_dqn", "nfq"],
+                        choices=["dqn", "sb3_dqn", *BATCH_AGENTS])
     parser.add_argument("--seeds", nargs="+", type=int, default=None)
     parser.add_argument("--steps", type=int, default=None, help="env steps per run (default: the preset's)")
     parser.add_argument("--quick", action="store_true", help=f"{QUICK['steps']} steps, 2 seeds: a smoke run")

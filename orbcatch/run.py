@@ -68,14 +68,17 @@ class Run:
         self.debug: DebugLogger | None = None
 
     # --- start / resume -----------------------------------------------------------------
-    def log_start(self, network: torch.nn.Module, memory: Any | None = None) -> None:
+    def log_start(self, network: torch.nn.Module | None, memory: Any | None = None) -> None:
+        """``network`` None: an agent without torch parameters (tree-based FQI)."""
         cfg = self.cfg
-        params = sum(p.numel() for p in network.parameters())
         log.info("run dir: %s", self.dir)
         log.info("env: %s %s | preprocess: %s | agent: %s | device: %s", cfg.env.id,
                  cfg.env.get("kwargs", {}).get("level", {}).get("name", ""), dict(cfg.get("preprocess", {})),
                  cfg.agent.name, self.device)
-        log.info("model: %s (%s parameters)", cfg.model._target_, f"{params:,}")
+        if network is None:
+            log.info("model: %s regressor", cfg.agent.get("regressor"))
+        else:
+            log.info("model: %s (%s parameters)", cfg.model._target_, f"{sum(p.numel() for p in network.parameters()):,}")
         if memory is not None:
             log.info("replay memory: %s transitions x %.0f bytes = %.2f GiB", f"{cfg.agent.buffer_size:,}",
                      memory.bytes_per_transition, memory.nbytes_planned / 2**30)

@@ -68,3 +68,15 @@ def test_bad_overrides_stop_the_benchmark_with_one_line_before_any_run(tmp_path)
     with pytest.raises(SystemExit, match="agent.lr = -1 is out of range; allowed: > 0"):
         bench.main(["--quick", "--set", "agent.lr=-1", "--out", str(tmp_path / "b")])
     assert not (tmp_path / "b").exists()  # nothing was started or written
+    with pytest.raises(SystemExit, match="fqi_trees: agent.regressor = 'extra_trees' needs state vectors"):
+        bench.main(["--env", "level1_pixels", "--quick", "--agents", "dqn", "fqi_trees", "--out", str(tmp_path / "c")])
+    assert not (tmp_path / "c").exists()
+
+
+def test_quick_mode_runs_tree_based_fqi_beside_nfq(tmp_path):
+    out = bench.main(["--quick", "--seeds", "0", "--steps", "300", "--agents", "nfq", "fqi_trees", "--out", str(tmp_path)])
+    rows = report.read_csv(out / "results.csv")
+    assert [r["agent"] for r in rows] == ["nfq", "fqi_trees"] and all(r["env_steps"] == 300 for r in rows)
+    fits = report.read_csv(out / "nfq_fit.csv")
+    assert {f["agent"] for f in fits} == {"nfq", "fqi_trees"}
+    assert max(f["patterns"] for f in fits if f["agent"] == "fqi_trees") == 300

@@ -19,6 +19,11 @@ growth: 0.0               # also collect until >= growth x |D| new patterns (bou
 growing_batch: true       # false: collect the whole budget with random actions, then `iterations` fits
 iterations: 20            # number of fits in fixed-batch mode
 hidden_sizes: null        # e.g. [64, 64]; null: the model's own
+regressor: network        # network: Rprop fits of cfg.model (NFQ) | extra_trees: Ernst et al. 2005 (agent=fqi_trees)
+trees:                    # extra_trees only (the paper's M, n_min, K as a share of the inputs)
+  n_trees: 50
+  min_samples_split: 2
+  max_features: 1.0
 hint_to_goal:             # artificial goal patterns (state vectors only), every action, target `target`
   patterns: 0
   low: null

@@ -169,9 +169,16 @@ def nfq_network(cfg: DictConfig, obs_shape: tuple[int, ...], n_actions: int) -> 
     return nn.Sequential(net, nn.Sigmoid()) if a.sigmoid_output else net
 
 
-def nfq_agent(cfg: DictConfig, obs_shape: tuple[int, ...], n_actions: int, device: torch.device) -> NFQAgent:
+def nfq_agent(cfg: DictConfig, obs_shape: tuple[int, ...], n_actions: int, device: torch.device):
+    """NFQAgent, or with ``agent.regressor=extra_trees`` the tree-based FQI agent (fqi_trees.py)."""
     a = cfg.agent
     cost = (float(a.step_cost), float(a.terminal_cost)) if a.formulation == "cost" else None
+    if a.get("regressor", "network") == "extra_trees":
+        from orbcatch.agents.fqi_trees import TreeFQIAgent
+
+        t = a.trees
+        return TreeFQIAgent(n_actions, gamma=a.gamma, n_trees=int(t.n_trees), min_samples_split=int(t.min_samples_split),
+                            max_features=float(t.max_features), cost=cost, seed=cfg.seed)
     hint = None
     if a.hint_to_goal.patterns:
         low, high = (np.asarray(OmegaConf.to_container(a.hint_to_goal[k]), dtype=np.float32) for k in ("low", "high"))

@@ -22,6 +22,7 @@ from orbcatch.config_checks import ConfigError
 
 log = logging.getLogger("orbcatch")
 FORMULATIONS = ("reward", "cost")
+REGRESSORS = ("network", "extra_trees")
 
 
 def check_nfq(cfg: DictConfig, obs_shape: tuple[int, ...]) -> None:
@@ -36,8 +37,33 @@ def check_nfq(cfg: DictConfig, obs_shape: tuple[int, ...]) -> None:
     if a.hint_to_goal.patterns and (len(obs_shape) != 1 or len(a.hint_to_goal.low) != obs_shape[0]):
         raise ConfigError(f"agent.hint_to_goal needs state vectors and low/high of length {obs_shape}; "
                           "allowed: hint_to_goal.patterns=0 for pixels")
+    regressor = a.get("regressor", "network")
+    if regressor not in REGRESSORS:
+        raise ConfigError(f"agent.regressor = {regressor!r} is unknown; allowed: {list(REGRESSORS)}")
+    if regressor == "extra_trees":
+        check_trees(a, obs_shape)
     if a.formulation == "cost" and not a.sigmoid_output:
         log.warning("NFQ cost formulation without a sigmoid output: Q is not kept in [0, 1]")
+
+
+def check_trees(a: DictConfig, obs_shape: tuple[int, ...]) -> None:
+    if len(obs_shape) != 1:
+        raise ConfigError(f"agent.regressor = 'extra_trees' needs state vectors, not observations of shape "
+                          f"{tuple(obs_shape)}; allowed: a state env (env.kwargs.obs_type=state, env=cartpole)")
+    if a.hint_to_goal.patterns:
+        raise ConfigError("agent.hint_to_goal is NFQ's (network) option; allowed: hint_to_goal.patterns=0 "
+                          "with agent.regressor=extra_trees")
+    t = a.trees
+    for key, low in (("n_trees", 1), ("min_samples_split", 2)):
+        if not (isinstance(t[key], int) and t[key] >= low):
+            raise ConfigError(f"agent.trees.{key} = {t[key]!r} is out of range; allowed: an integer >= {low}")
+    if not 0 < t.max_features <= 1:
+        raise ConfigError(f"agent.trees.max_features = {t.max_features!r} is out of range; allowed: in (0, 1]")
+    try:
+        import sklearn  # noqa: F401
+    except ImportError as err:
+        raise ConfigError("agent.regressor = 'extra_trees' needs scikit-learn, which is not installed; "
+                          "allowed: pip install 'orbcatch[trees]', or agent.regressor=network") from err
 
 
 class Collector:
@@ -76,8 +102,13 @@ def train_nfq(cfg: DictConfig, run: Any) -> dict[str, Any]:
     agent = nfq_agent(cfg, obs_space.shape, n_actions, run.device)
     patterns = PatternSet(obs_space.shape, obs_space.dtype)
     run.log_start(agent.q_network)
-    log.info("NFQ: %s formulation, %d Rprop epochs per fit (%s), %s batch", a.formulation, a.epochs,
-             "warm start" if a.warm_start else "re-initialised", "growing" if a.growing_batch else "fixed")
+    batch = "growing" if a.growing_batch else "fixed"
+    if agent.q_network is None:
+        log.info("tree-based FQI: %s formulation, %d extra-trees per action, rebuilt every fit, %s batch",
+                 a.formulation, a.trees.n_trees, batch)
+    else:
+        log.info("NFQ: %s formulation, %d Rprop epochs per fit (%s), %s batch", a.formulation, a.epochs,
+                 "warm start" if a.warm_start else "re-initialised", batch)
     collector = Collector(cfg, run, agent, patterns, run.restore(agent, patterns))
     fit_log: list[dict[str, float]] = []
     start_step, start_time = collector.step, time.perf_counter()
