@@ -6,7 +6,8 @@ networks, optimiser and replay memory -- once a greedy evaluation reaches a catc
 
 All levels share one observation space (pixels of one size, or the state vector with a fixed
 number of orb slots), so the Q-network carries over.  The whole curriculum is one run: the
-level is logged as ``charts/curriculum_level`` and every evaluation records its level.
+level is logged as ``charts/curriculum_level`` and every evaluation records the level it was
+evaluated on (``level`` in ``eval.json``'s history); a resumed run goes on at its level.
 """
 
 from __future__ import annotations
@@ -35,6 +36,14 @@ class Curriculum:
         if cfg.env.get("family") != "orbcatch":
             raise ValueError(f"a curriculum needs env=levelN (OrbCatch), not {cfg.env.id}")
         self.index, self.base_cfg = 0, cfg
+
+    def resume(self, history: list[dict[str, Any]]) -> None:
+        """A resumed run goes on where it stopped: the level of its last evaluation, one up if
+        that evaluation reached ``promote_at`` (the decision the run took right after it)."""
+        evaluated = [h for h in history if h.get("level") in self.levels]
+        if evaluated:
+            self.index = self.levels.index(evaluated[-1]["level"])
+            self.promote(evaluated[-1], int(evaluated[-1]["step"]))
 
     @property
     def level(self) -> int:

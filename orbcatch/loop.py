@@ -29,7 +29,9 @@ def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
     a, n_envs, total_steps = SimpleNamespace(**OmegaConf.to_container(cfg.agent, resolve=True)), cfg.num_envs, cfg.total_steps
     curriculum = Curriculum(cfg) if cfg.get("curriculum") else None
     if curriculum is not None:
+        curriculum.resume(run.history)  # a resumed run: its evaluations so far
         run.env_factory = builders.env_factory(curriculum.config())
+        run.eval_tags["level"] = curriculum.level
     envs = builders.vector_env(run.env_factory, n_envs)
     obs_space, n_actions = envs.single_observation_space, int(envs.single_action_space.n)
     agent = builders.dqn_agent(cfg, obs_space.shape, n_actions, run.device)
@@ -94,7 +96,7 @@ def train_dqn(cfg: DictConfig, run: Run) -> dict[str, Any]:
             envs = builders.vector_env(run.env_factory, n_envs)
             obs, _ = envs.reset(seed=cfg.seed + global_step)
         if curriculum is not None and result is not None:
-            run.history[-1]["level"] = curriculum.level
+            run.eval_tags["level"] = curriculum.level  # the next evaluations' level
             run.logger.scalar("charts/curriculum_level", curriculum.level, global_step)
     envs.close()
     return run.finish(agent, global_step, memory)

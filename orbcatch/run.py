@@ -66,6 +66,7 @@ class Run:
         self.start_time, self.wall_before = time.perf_counter(), resume_state.get("wall_seconds", 0.0) if resume_state else 0.0
         self.last_tick, self.sps = 0.0, 0.0
         self.debug: DebugLogger | None = None
+        self.eval_tags: dict[str, Any] = {}  # added to every history entry, e.g. the curriculum level
 
     # --- start / resume -----------------------------------------------------------------
     def log_start(self, network: torch.nn.Module | None, memory: Any | None = None) -> None:
@@ -157,7 +158,8 @@ class Run:
             figures["eval/catch_rate"] = result["catch_rate"]
         self.logger.scalars(figures, step)
         self.history.append({"step": step, "wall_seconds": wall, "return_mean": result["return_mean"],
-                             "return_std": result["return_std"], "catch_rate": result.get("catch_rate")})
+                             "return_std": result["return_std"], "catch_rate": result.get("catch_rate"),
+                             **self.eval_tags})
         log.info("eval @ %d: game score %.2f +- %.2f%s", step, result["return_mean"], result["return_std"],
                  f", catch rate {result['catch_rate']:.1%}" if "catch_rate" in result else "")
         if result["return_mean"] > self.best:

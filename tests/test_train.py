@@ -222,6 +222,20 @@ def test_curriculum_moves_the_same_agent_up_the_levels(tmp_path):
     assert sorted(set(levels)) == sorted(set(levels) & {1, 3, 5})
 
 
+def test_a_resumed_curriculum_goes_on_at_its_last_level(tmp_path):
+    overrides = ["experiment=curriculum", "agent.learning_starts=100", "agent.buffer_size=1000",
+                 "eval.every_steps=200", "eval.episodes=2", "eval.epsilon=1.0", "eval.video=false",
+                 "checkpoint.every_steps=200", "progress=false", "torch_threads=1", "env.max_episode_steps=300",
+                 "curriculum.promote_at=0.01", "curriculum.levels=[1,3,5]"]
+    train(compose_cfg(overrides + ["total_steps=400"], tmp_path))
+    first = json.loads((tmp_path / "eval.json").read_text())["history"]
+    # each evaluation records the level it ran on; every one caught >= 1%: promoted each time
+    assert [h["level"] for h in first] == [1, 3] and all(h["catch_rate"] >= 0.01 for h in first)
+    train(compose_cfg(overrides + ["total_steps=600", f"resume={tmp_path}"]))
+    history = json.loads((tmp_path / "eval.json").read_text())["history"]
+    assert history[:2] == first and history[2]["level"] == 5  # on at level 5, not back at level 1
+
+
 def test_curriculum_with_an_unknown_level_is_refused(tmp_path):
     with pytest.raises(ValueError, match="curriculum.levels = \\[1, 9\\] names unknown levels \\[9\\]"):
         train(compose_cfg(["experiment=curriculum", "curriculum.levels=[1,9]", "progress=false"], tmp_path))
