@@ -52,6 +52,13 @@ def test_cost_formulation_charges_the_terminal_cost_and_acts_on_the_smallest():
     assert agent.act(np.array([[1.0]], np.float32), 0.0).tolist() == [1]
 
 
+def test_the_tree_by_tree_mean_is_the_forests_prediction():
+    agent = TreeFQIAgent(2, n_trees=7, seed=0)
+    agent.fit(chain())
+    x = np.random.default_rng(0).uniform(-1, 3, (50, 1)).astype(np.float32)
+    assert agent.q_values(x)[:, 0] == pytest.approx(agent.forests[0].predict(x), abs=1e-12)
+
+
 def test_state_dict_round_trip_keeps_the_ensembles():
     agent = TreeFQIAgent(2, n_trees=5, seed=0)
     agent.fit(chain())

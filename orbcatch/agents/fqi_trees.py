@@ -38,6 +38,13 @@ def extra_trees(n_trees: int, min_samples_split: int, max_features: float, seed:
                                max_features=max_features, random_state=seed, n_jobs=1)
 
 
+def ensemble_mean(forest, x: np.ndarray) -> np.ndarray:
+    """The forest's prediction, the mean over its trees, tree by tree: ``forest.predict`` on one
+    state costs ~12 ms here (input checks and a joblib dispatch per call), this ~2 ms -- acting
+    calls it every env step."""
+    return np.mean([tree.predict(x, check_input=False) for tree in forest.estimators_], axis=0)
+
+
 class TreeFQIAgent:
     """Q_k as one Extra-Trees ensemble per action; ``fit`` is one fitted Q-iteration."""
 
@@ -54,10 +61,10 @@ class TreeFQIAgent:
 
     def q_values(self, obs: np.ndarray) -> np.ndarray:
         """Q_k(s, .) for a batch of states: (batch, n_actions); zeros before the first fit."""
-        x = np.asarray(obs, dtype=np.float32).reshape(len(obs), -1)
+        x = np.ascontiguousarray(np.asarray(obs, dtype=np.float32).reshape(len(obs), -1))
         if self.forests is None:
             return np.zeros((len(x), self.n_actions), dtype=np.float32)
-        return np.stack([np.zeros(len(x)) if f is None else f.predict(x) for f in self.forests], axis=1)
+        return np.stack([np.zeros(len(x)) if f is None else ensemble_mean(f, x) for f in self.forests], axis=1)
 
     def act(self, obs: np.ndarray, epsilon: float, rng: np.random.Generator | None = None) -> np.ndarray:
         return epsilon_greedy(lambda: (self.sign * self.q_values(obs)).argmax(axis=1), len(obs), self.n_actions,
@@ -86,7 +93,7 @@ class TreeFQIAgent:
             forest = extra_trees(self.n_trees, self.min_samples_split, self.max_features,
                                  self.seed + 1000 * self.iterations + a)
             forest.fit(x[taken], y[taken])
-            squared += float(((forest.predict(x[taken]) - y[taken]) ** 2).sum())
+            squared += float(((ensemble_mean(forest, x[taken]) - y[taken]) ** 2).sum())
             forests.append(forest)
         self.forests = forests
         self.iterations += 1
