@@ -103,7 +103,7 @@ def train_nfq(cfg: DictConfig, run: Any) -> dict[str, Any]:
     patterns = PatternSet(obs_space.shape, obs_space.dtype)
     run.log_start(agent.q_network)
     batch = "growing" if a.growing_batch else "fixed"
-    if agent.q_network is None:
+    if a.get("regressor", "network") == "extra_trees":
         log.info("tree-based FQI: %s formulation, %d extra-trees per action, rebuilt every fit, %s batch",
                  a.formulation, a.trees.n_trees, batch)
     else:
