@@ -6,6 +6,7 @@ seed: 1000000           # the training run's evaluation seeds by default
 epsilon: 0.0
 video: true
 device: auto
+env_set: []            # env changes for evaluation only, e.g. [kwargs.level.show_goal_cue=false]
 out: null               # output folder (default: the checkpoint's run directory)
 
 hydra:

@@ -48,13 +48,39 @@ def policy_from_checkpoint(state: dict[str, Any], device) -> tuple[Any, DictConf
                           "allowed: online, nfq, sb3")
 
 
+def with_env_set(run_cfg: DictConfig, env_set: list[str]) -> DictConfig:
+    """The run's config with ``env.<key>=<value>`` changes for evaluation only, e.g.
+    ``env_set=[kwargs.level.show_goal_cue=false]`` (the level-4 goal-cue test): the network is
+    built from the training config, the evaluation env from the changed one."""
+    if not env_set:
+        return run_cfg
+    bad = [item for item in env_set if "=" not in str(item)]
+    if bad:
+        raise ValueError(f"env_set = {list(env_set)} has items without '=': {bad}; allowed: "
+                         "key=value pairs under env, e.g. env_set=[kwargs.level.show_goal_cue=false]")
+    cfg = OmegaConf.create(OmegaConf.to_container(run_cfg))
+    for item in env_set:
+        key, value = str(item).split("=", 1)
+        if OmegaConf.select(cfg.env, key, default="__missing__") == "__missing__":
+            raise ValueError(f"env_set: env.{key} is not a key of the checkpoint's env config; allowed: "
+                             "an existing key, e.g. kwargs.level.show_goal_cue")
+        OmegaConf.update(cfg.env, key, yaml_value(value), merge=False)
+    return cfg
+
+
+def yaml_value(text: str) -> Any:
+    import yaml
+
+    return yaml.safe_load(text)
+
+
 def evaluate_checkpoint(cfg: DictConfig) -> dict[str, Any]:
     if cfg.episodes < 1:
         raise ValueError(f"episodes = {cfg.episodes} is out of range; allowed: an integer >= 1")
     state = load_checkpoint(cfg.checkpoint, name=f"{cfg.which}.pt")
     device = resolve_device(cfg.device)
     act, run_cfg = policy_from_checkpoint(state, device)
-    factory = builders.env_factory(run_cfg)
+    factory = builders.env_factory(with_env_set(run_cfg, cfg.get("env_set") or []))
     result = evaluate(lambda obs: act(obs, cfg.epsilon), factory, cfg.episodes, cfg.seed, cfg.video)
     ckpt = Path(state["path"])
     out = Path(cfg.out) if cfg.out else ckpt.parent.parent
