@@ -1,7 +1,7 @@
 """Train an agent: ``python train.py [group=option ...] [key=value ...]``.
 
     python train.py                                  # DQN on OrbCatch level 1 from pixels
-    python train.py env=cartpole                     # DQN on CartPole-v1 (MLP, tuned defaults)
+    python train.py experiment=cartpole_dqn          # DQN on CartPole-v1 (MLP, tuned defaults)
     python train.py env=level3 model=nature_cnn reward=distance agent.lr=1e-4
     python train.py resume=outputs/2026-12-14/10-00-00_dqn_level1   # continue a run
     python train.py -m reward=sparse,potential seed=0,1,2           # a sweep (joblib)
@@ -14,18 +14,18 @@ import sys
 import hydra
 from omegaconf import DictConfig
 
-from orbcatch.training import USER_ERRORS, TrainingDiverged, in_multirun, train
+from orbcatch.tools.errors import report
+from orbcatch.training import in_multirun, train
 
 
 @hydra.main(version_base="1.3", config_path="conf", config_name="config")
 def main(cfg: DictConfig) -> float:
     try:
         return train(cfg)
-    except (*USER_ERRORS, TrainingDiverged) as err:
+    except Exception as err:
         if in_multirun():  # let the launcher record this job as failed; the others go on
             raise
-        print(f"error: {err}", file=sys.stderr)
-        sys.exit(3 if isinstance(err, TrainingDiverged) else 2)
+        sys.exit(report(err))
 
 
 if __name__ == "__main__":

@@ -167,8 +167,8 @@ def preflight(env: str, agents: list[str], steps: int, quick: bool, extra_set: l
     from omegaconf.errors import OmegaConfBaseException
 
     from orbcatch import builders
-    from orbcatch.agents.nfq_loop import check_nfq
-    from orbcatch.config_checks import ConfigError, check_common, check_dqn
+    from orbcatch.fitted_q.loop import check_nfq
+    from orbcatch.config.checks import ConfigError, check_common, check_dqn
 
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         for agent in agents:

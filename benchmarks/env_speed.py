@@ -24,7 +24,7 @@ import time
 import numpy as np
 
 from orbcatch.envs import OrbCatchEnv
-from orbcatch.wrappers import make_env
+from orbcatch.envs.preprocessing import make_env
 
 STACK = {"frame_skip": 2, "grayscale": True, "resize": [84, 84], "frame_stack": 4}
 

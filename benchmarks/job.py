@@ -26,9 +26,9 @@ import torch
 from hydra import compose, initialize_config_dir
 from omegaconf import open_dict
 
-import orbcatch.run as run_module
+import orbcatch.experiment.run as run_module
 from orbcatch import builders
-from orbcatch.replay import bytes_needed
+from orbcatch.dqn.replay import bytes_needed
 from orbcatch.training import train
 
 CONF = Path(__file__).resolve().parents[1] / "conf"

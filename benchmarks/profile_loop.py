@@ -24,9 +24,9 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import gymnasium as gym  # noqa: E402
 
 from benchmarks import job  # noqa: E402
-from orbcatch.agents.dqn import DQNAgent  # noqa: E402
-from orbcatch.replay import ReplayMemory  # noqa: E402
-from orbcatch.run import Run  # noqa: E402
+from orbcatch.dqn.agent import DQNAgent  # noqa: E402
+from orbcatch.dqn.replay import ReplayMemory  # noqa: E402
+from orbcatch.experiment.run import Run  # noqa: E402
 
 PARTS = [(DQNAgent, "act"), (DQNAgent, "update_many"), (DQNAgent, "sync_target"), (DQNAgent, "__init__"),
          (ReplayMemory, "add"), (ReplayMemory, "sample"), (gym.vector.SyncVectorEnv, "step"),

@@ -17,7 +17,7 @@ import torch
 from hydra import compose, initialize_config_dir
 
 from orbcatch import builders
-from orbcatch.agents.sb3_dqn import build_model, replay_bytes_per_transition
+from orbcatch.baselines.sb3_dqn import build_model, replay_bytes_per_transition
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 
@@ -34,7 +34,7 @@ def main(overrides: list[str]) -> dict[str, float]:
     theirs = replay_bytes_per_transition(build_model(cfg, venv, torch.device("cpu"), warn=False))
     frame = 84 * 84
     print(f"observation {space.shape} {space.dtype}, buffer of {cfg.agent.buffer_size:,} transitions")
-    print(f"  ours (orbcatch.replay.ReplayMemory): {ours:9,.0f} bytes per transition = {ours / frame:.3f} x 7,056")
+    print(f"  ours (orbcatch.dqn.replay.ReplayMemory): {ours:9,.0f} bytes per transition = {ours / frame:.3f} x 7,056")
     print(f"  SB3 ReplayBuffer:                   {theirs:9,.0f} bytes per transition = {theirs / frame:.3f} x 7,056")
     print(f"  SB3 / ours: {theirs / ours:.1f}x")
     venv.close()

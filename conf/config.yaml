@@ -19,7 +19,7 @@ resume: null              # a run directory or checkpoint file to continue
 run_dir: null             # null: Hydra's run dir (outputs/...); set it to write elsewhere
 num_envs: 1               # parallel envs (Gymnasium SyncVectorEnv)
 torch_threads: 0          # 0: torch's default (all cores); multirun jobs default to 1
-keep_heap: true           # glibc malloc keeps freed memory: ~8% faster pixel training (orbcatch/allocator.py)
+keep_heap: true           # glibc malloc keeps freed memory: ~8% faster pixel training (orbcatch/experiment/allocator.py)
 progress: true            # live progress bar (step, SPS, game score, epsilon)
 skip_finished: true       # a run dir that already holds eval.json is not trained again (sweep resume)
 

@@ -1,8 +1,7 @@
 """``train(cfg)``: the typed, testable entry point behind ``train.py`` (lightning-hydra style).
 
-It checks the config, picks the run directory (Hydra's, or the resumed run's), dispatches
-on ``cfg.agent.family`` and returns the final evaluation score, so that the Optuna sweeper
-can optimise it.
+checks -> run context -> ``registry.lookup(cfg.agent.family).train(ctx)`` -> the final score,
+which ``train.py`` returns so that the Optuna sweeper can optimise it.
 """
 
 from __future__ import annotations
@@ -14,16 +13,19 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf, open_dict
 
-from orbcatch.checkpoint import CheckpointError, load_checkpoint
-from orbcatch.config_checks import ConfigError, check_common, check_dqn
-from orbcatch.run import Run, TrainingDiverged
-from orbcatch.seeding import resolve_device, seed_everything
+from orbcatch.config.checks import check_common
+from orbcatch.errors import ConfigError, OrbCatchError
+from orbcatch.experiment.checkpoint import load_checkpoint
+from orbcatch.experiment.context import RunContext, TrainingDiverged
+from orbcatch.experiment.curriculum import Curriculum
+from orbcatch.experiment.process import configure_process
+from orbcatch.experiment.seeding import resolve_device, seed_everything
+from orbcatch.registry import lookup
 
 log = logging.getLogger("orbcatch")
 
-FAMILIES = ("online", "tabular", "nfq", "sb3")
-# errors a user can cause and fix: train.py prints their one line and exits non-zero
-USER_ERRORS = (ConfigError, CheckpointError, MemoryError, ValueError, TypeError, ImportError)
+# the errors a user made and can fix: train.py prints their one line (anything else keeps its traceback)
+USER_ERRORS = (OrbCatchError,)
 
 
 def current_run_dir(cfg: DictConfig) -> Path:
@@ -76,13 +78,9 @@ def resume_config(cfg: DictConfig) -> tuple[DictConfig, Path, dict]:
 
 def train(cfg: DictConfig) -> float:
     """Train the configured agent; returns the final evaluation's mean game score (or return)."""
-    family = cfg.agent.get("family")
-    if family not in FAMILIES:
-        raise ConfigError(f"agent.family = {family!r} is unknown; allowed: {list(FAMILIES)}")
-    if family == "tabular":
-        from orbcatch.tabular.runner import run_tabular
-
-        return float(run_tabular(cfg, current_run_dir(cfg))["return_mean"])
+    spec = lookup(cfg.agent.get("family"))
+    if spec.run is not None:  # a family with its own run directory (the tabular solvers)
+        return float(spec.run(cfg, current_run_dir(cfg))["return_mean"])
     run_dir, state = current_run_dir(cfg), None
     done = finished_result(run_dir) if cfg.get("skip_finished", True) else None
     if done is not None:
@@ -94,23 +92,13 @@ def train(cfg: DictConfig) -> float:
     if cfg.get("resume"):
         cfg, run_dir, state = resume_config(cfg)
     check_common(cfg)
-    resolve_device(cfg.device)
-    if family == "online":
-        check_dqn(cfg)
+    device = resolve_device(cfg.device)
+    if spec.check is not None:
+        spec.check(cfg)
+    hooks = [Curriculum(cfg)] if cfg.get("curriculum") else []
     seed_everything(cfg.seed)
-    run = Run(cfg, run_dir, state)
-    if family == "online":
-        from orbcatch.loop import train_dqn
-
-        result = train_dqn(cfg, run)
-    elif family == "nfq":
-        from orbcatch.agents.nfq import train_nfq
-
-        result = train_nfq(cfg, run)
-    else:
-        from orbcatch.agents.sb3_dqn import train_sb3_dqn
-
-        result = train_sb3_dqn(cfg, run)
+    configure_process(cfg)
+    result = spec.train(RunContext(cfg, run_dir, device, state, hooks))
     return float(result["return_mean"])
 
 

@@ -1,4 +1,4 @@
-"""orbcatch.allocator: freed heap memory is kept, so repeated big allocations stop faulting."""
+"""orbcatch.experiment.allocator: freed heap memory is kept, so repeated big allocations stop faulting."""
 
 from __future__ import annotations
 
@@ -8,13 +8,13 @@ import sys
 
 import pytest
 
-from orbcatch.allocator import keep_heap
+from orbcatch.experiment.allocator import keep_heap
 
 # allocate and free the sizes of a small_cnn update's buffers (MB-sized), count page faults
 PROBE = """
 import resource, sys
 import numpy as np
-from orbcatch.allocator import keep_heap
+from orbcatch.experiment.allocator import keep_heap
 if sys.argv[1] == "keep":
     assert keep_heap()
 def faults():

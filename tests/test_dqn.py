@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 import torch
 
-from orbcatch.agents.dqn import DQNAgent, td_target
-from orbcatch.loop import linear_schedule
-from orbcatch.networks import mlp, nature_cnn, small_cnn
-from orbcatch.replay import ReplayBatch
+from orbcatch.dqn.agent import DQNAgent, td_target
+from orbcatch.dqn.loop import linear_schedule
+from orbcatch.dqn.networks import mlp, nature_cnn, small_cnn
+from orbcatch.dqn.replay import ReplayBatch
 
 
 def test_td_target_plain_dqn():

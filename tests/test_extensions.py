@@ -11,10 +11,10 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 from examples.student.exploration import Boltzmann
 from examples.student.reward import closer_to_the_orb, target_orb_x
-from orbcatch.checkpoint import load_checkpoint
-from orbcatch.extensions import LinearEpsilonGreedy, PluginError
+from orbcatch.experiment.checkpoint import load_checkpoint
+from orbcatch.plugins.contract import LinearEpsilonGreedy, PluginError
 from orbcatch.training import train
-from orbcatch.wrappers import make_env
+from orbcatch.envs.preprocessing import make_env
 from tests.test_train import compose_cfg
 
 BUDGET = ["total_steps=300", "agent.learning_starts=100", "agent.buffer_size=500", "eval.every_steps=0",

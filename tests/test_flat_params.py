@@ -6,9 +6,9 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from orbcatch.agents.dqn import DQNAgent
-from orbcatch.agents.flat_params import ALIGN, flatten_parameters
-from orbcatch.networks import mlp, small_cnn
+from orbcatch.dqn.agent import DQNAgent
+from orbcatch.dqn.flat_params import ALIGN, flatten_parameters
+from orbcatch.dqn.networks import mlp, small_cnn
 
 
 def _data(seed=0):

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 import torch
 
-from orbcatch.agents.fqi_trees import TreeFQIAgent
-from orbcatch.agents.pattern_set import PatternSet
-from orbcatch.checkpoint import load_checkpoint
-from orbcatch.config_checks import ConfigError
-from orbcatch.evaluate_checkpoint import policy_from_checkpoint
+from orbcatch.fitted_q.trees import TreeFQIAgent
+from orbcatch.fitted_q.pattern_set import PatternSet
+from orbcatch.experiment.checkpoint import load_checkpoint
+from orbcatch.config.checks import ConfigError
+from orbcatch.tools.evaluate import policy_from_checkpoint
 from orbcatch.training import train
 from tests.test_train import compose_cfg
 

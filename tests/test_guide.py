@@ -12,9 +12,9 @@ import pytest
 import torch
 
 from orbcatch import builders, debug_tools, play_vs_agent, sanity
-from orbcatch.checkpoint import load_checkpoint
-from orbcatch.evaluate_checkpoint import evaluate_checkpoint, policy_from_checkpoint
-from orbcatch.evaluation import evaluate
+from orbcatch.experiment.checkpoint import load_checkpoint
+from orbcatch.tools.evaluate import evaluate_checkpoint, policy_from_checkpoint
+from orbcatch.experiment.evaluation import evaluate
 from orbcatch.training import train
 from tests.test_train import compose_cfg
 
@@ -65,7 +65,7 @@ def test_the_guide_has_the_commands_of_every_task():
     argv = [" ".join(a) for a, _ in COMMANDS]
     for needle in ("reward.fn._target_=examples.student.reward", "preprocess.wrappers.student._target_=examples",
                    "model._target_=examples.student.network", "exploration._target_=examples.student",
-                   "orbcatch.sanity", "orbcatch.debug_tools", "orbcatch.play_vs_agent", "env=level5"):
+                   "orbcatch.tools.sanity", "orbcatch.tools.debug", "orbcatch.tools.play_vs_agent", "env=level5"):
         assert any(needle in a for a in argv), needle
     assert all(a[0] in (PYTHON.strip(), ".venv/bin/tensorboard") for a, _ in COMMANDS)
 
@@ -88,7 +88,7 @@ def test_every_train_command_of_the_guide_runs(tmp_path, argv, fails):
     assert (tmp_path / "eval.json").is_file()
 
 
-SANITY = [(a, f) for a, f in COMMANDS if a[1:3] == ["-m", "orbcatch.sanity"] and len(a) > 3]
+SANITY = [(a, f) for a, f in COMMANDS if a[1:3] == ["-m", "orbcatch.tools.sanity"] and len(a) > 3]
 
 
 @pytest.mark.parametrize("argv, fails", SANITY, ids=ids(SANITY))
@@ -104,7 +104,7 @@ def test_every_sanity_command_of_the_guide_passes_or_fails_as_it_says(capsys, ar
 
 def test_the_guide_commands_on_a_trained_run(tmp_path, trained_run, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    tools = [with_run(a, trained_run, tmp_path) for a, _ in COMMANDS if a[1:3] == ["-m", "orbcatch.debug_tools"]]
+    tools = [with_run(a, trained_run, tmp_path) for a, _ in COMMANDS if a[1:3] == ["-m", "orbcatch.tools.debug"]]
     for argv in tools:
         assert debug_tools.main(argv[3:]) == 0
     assert (tmp_path / "stack64.png").stat().st_size > 500 and (tmp_path / "q_values.gif").stat().st_size > 5000
@@ -114,7 +114,7 @@ def test_the_guide_commands_on_a_trained_run(tmp_path, trained_run, capsys, monk
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         cfg = compose("evaluate", overrides=evaluate_argv[2:] + ["episodes=2", "video=false"])
     assert evaluate_checkpoint(cfg)["episodes"] == 2
-    (play_argv,) = [with_run(a, trained_run, tmp_path) for a, _ in COMMANDS if "orbcatch.play_vs_agent" in a]
+    (play_argv,) = [with_run(a, trained_run, tmp_path) for a, _ in COMMANDS if "orbcatch.tools.play_vs_agent" in a]
     play_vs_agent.main(play_argv[3:] + ["--player", "left", "--episodes", "2"])
     assert "| mean |" in capsys.readouterr().out
 

@@ -9,10 +9,10 @@ import pytest
 import torch
 from torch import nn
 
-from orbcatch.agents.nfq import NFQAgent, nfq_targets, rprop_fit
-from orbcatch.agents.pattern_set import PatternSet
-from orbcatch.checkpoint import load_checkpoint
-from orbcatch.evaluate_checkpoint import policy_from_checkpoint
+from orbcatch.fitted_q.nfq import NFQAgent, nfq_targets, rprop_fit
+from orbcatch.fitted_q.pattern_set import PatternSet
+from orbcatch.experiment.checkpoint import load_checkpoint
+from orbcatch.tools.evaluate import policy_from_checkpoint
 from orbcatch.training import train
 from tests.test_train import compose_cfg
 

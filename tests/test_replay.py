@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from orbcatch.replay import ReplayMemory, bytes_needed
-from orbcatch.sum_tree import SumTree
-from orbcatch.wrappers import make_env
+from orbcatch.dqn.replay import ReplayMemory, bytes_needed
+from orbcatch.dqn.sum_tree import SumTree
+from orbcatch.envs.preprocessing import make_env
 
 
 def fill_with_naive_copy(memory: ReplayMemory, n_envs: int, steps: int, seed: int = 0):

@@ -7,9 +7,9 @@ import re
 import numpy as np
 import pytest
 
-from orbcatch.debug_tools import BACKGROUND, CHOSEN, PANEL_WIDTH, annotate, frame_stack_grid
-from orbcatch.evaluation import evaluate
-from orbcatch.sanity import compose_config, main, run_sanity
+from orbcatch.tools.debug import BACKGROUND, CHOSEN, PANEL_WIDTH, annotate, frame_stack_grid
+from orbcatch.experiment.evaluation import evaluate
+from orbcatch.tools.sanity import compose_config, main, run_sanity
 
 CARTPOLE = ["env=cartpole", "torch_threads=1"]
 

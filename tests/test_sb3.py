@@ -9,9 +9,9 @@ import numpy as np
 import torch
 
 from orbcatch import builders
-from orbcatch.agents.sb3_dqn import build_model, replay_bytes_per_transition, sb3_arguments
-from orbcatch.checkpoint import load_checkpoint
-from orbcatch.evaluate_checkpoint import policy_from_checkpoint
+from orbcatch.baselines.sb3_dqn import build_model, replay_bytes_per_transition, sb3_arguments
+from orbcatch.experiment.checkpoint import load_checkpoint
+from orbcatch.tools.evaluate import policy_from_checkpoint
 from orbcatch.training import train
 from tests.test_train import TINY_CARTPOLE, compose_cfg
 

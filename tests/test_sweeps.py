@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from orbcatch.sweep_report import SweepReportError, write_report
+from orbcatch.tools.sweep_report import SweepReportError, write_report
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -71,7 +71,7 @@ def test_unknown_group_value_in_a_grid_is_refused_before_any_job(tmp_path):
 def test_report_of_a_folder_without_runs(tmp_path):
     with pytest.raises(SweepReportError, match="no runs in"):
         write_report(tmp_path)
-    cli = subprocess.run([sys.executable, "-m", "orbcatch.sweep_report", str(tmp_path)], cwd=ROOT,
+    cli = subprocess.run([sys.executable, "-m", "orbcatch.tools.sweep_report", str(tmp_path)], cwd=ROOT,
                          capture_output=True, text=True, timeout=120)
     assert cli.returncode == 2 and len(cli.stderr.strip().splitlines()) == 1
 

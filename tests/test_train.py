@@ -13,9 +13,9 @@ from hydra.errors import MissingConfigException
 from omegaconf import open_dict
 
 from orbcatch import builders
-from orbcatch.checkpoint import CheckpointError, load_checkpoint
-from orbcatch.config_checks import ConfigError
-from orbcatch.run import TrainingDiverged
+from orbcatch.experiment.checkpoint import CheckpointError, load_checkpoint
+from orbcatch.config.checks import ConfigError
+from orbcatch.experiment.run import TrainingDiverged
 from orbcatch.training import train
 
 ROOT = Path(__file__).resolve().parents[1]

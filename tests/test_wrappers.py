@@ -4,7 +4,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from orbcatch.wrappers import make_env
+from orbcatch.envs.preprocessing import make_env
 
 STANDARD = {"frame_skip": 2, "grayscale": True, "resize": [84, 84], "frame_stack": 4}
 

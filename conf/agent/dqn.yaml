@@ -1,4 +1,4 @@
-# Deep Q-learning (Mnih et al. 2015), orbcatch/agents/dqn.py.  Names as in SB3 / CleanRL.
+# Deep Q-learning (Mnih et al. 2015), orbcatch/dqn/agent.py.  Names as in SB3 / CleanRL.
 name: dqn
 family: online
 lr: 2.5e-4                # Adam step size
@@ -22,3 +22,5 @@ n_step: 1                 # n-step returns
 prioritized: false        # prioritized replay (Schaul et al. 2016)
 per_alpha: 0.6
 per_beta0: 0.4            # importance-weight exponent, annealed to 1 over the run
+impl: auto                # textbook (orbcatch/dqn/agent.py) | fast (orbcatch/dqn/fast.py, same numbers) | auto: fast where it is the same computation
+agent_class: null         # your DQNAgent subclass, e.g. my_dqn.MyDQN (then the textbook update is used)

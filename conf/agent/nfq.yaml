@@ -1,4 +1,4 @@
-# Neural fitted Q iteration (Riedmiller 2005), orbcatch/agents/nfq.py.
+# Neural fitted Q iteration (Riedmiller 2005), orbcatch/fitted_q/nfq.py.
 # The network is cfg.model (an output per action; CNN on pixels); hidden_sizes overrides an MLP's.
 name: nfq
 family: nfq

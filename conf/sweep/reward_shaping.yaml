@@ -5,7 +5,7 @@
 # Grid: 5 rewards x 3 seeds = 15 runs of 25k env steps (MLP on the state vector, cheap).
 # Run time on this 2-core CPU (joblib, 2 jobs at a time, 1 torch thread each): 8 min, measured.
 #   python train.py -m +sweep=reward_shaping
-#   python -m orbcatch.sweep_report multirun/<date>/<time>
+#   python -m orbcatch.tools.sweep_report multirun/<date>/<time>
 defaults:
   - override /env: level1
   - override /model: mlp

@@ -24,6 +24,7 @@ from typing import Any
 
 ARENA_BASE_WIDTH = 400.0
 ARENA_HEIGHT = 400.0
+CUE_MODES = (False, True, "wrong", "frozen")  # values of LevelSpec.show_goal_cue
 
 
 @dataclass(frozen=True)
@@ -41,7 +42,8 @@ class LevelSpec:
     elasticity: float = 0.0  # bounciness of walls, pegs and orbs, in [0, 1]
     bad_orb_prob: float = 0.0  # probability that a new orb has the "other" colour
     goal_switch_interval: int = 0  # agent steps between goal-colour flips (0 = never)
-    show_goal_cue: bool = False  # draw the good colour as a band at the top of the frame
+    show_goal_cue: bool | str = False  # draw the good colour as a band at the top of the frame;
+    # for the goal-cue test also "wrong" (always the other colour) or "frozen" (colour 0 forever)
     obstacles: tuple[tuple[float, float, float], ...] = ()  # pegs (x_frac, y_frac, radius)
     basket_width: float = 70.0
     basket_accel: float = 1800.0  # acceleration while LEFT/RIGHT is held
@@ -68,6 +70,7 @@ class LevelSpec:
             ("elasticity", 0 <= self.elasticity <= 1, "in [0, 1]"),
             ("bad_orb_prob", 0 <= self.bad_orb_prob <= 1, "in [0, 1]"),
             ("goal_switch_interval", self.goal_switch_interval >= 0, "an integer >= 0 (0 = never)"),
+            ("show_goal_cue", self.show_goal_cue in CUE_MODES, f"one of {list(CUE_MODES)}"),
             ("basket_width", 2 * self.orb_radius < self.basket_width < self.arena_width,
              f"between 2 * orb_radius ({2 * self.orb_radius:g}) and the arena width "
              f"({self.arena_width:g} = 400 * arena_scale)"),

@@ -84,6 +84,9 @@ class OrbCatchEnv(gym.Env):
 
     `level` is 1..5, a `LevelSpec`, or a mapping of `LevelSpec` fields (with an optional
     `base` level); extra keywords override single fields (`orb_speed=90.0`).
+    `show_goal_cue` (a level field) is `True`/`False`, or for the goal-cue test `"wrong"` (the
+    band always shows the other colour) or `"frozen"` (it always shows colour 0, the goal of the
+    first 150 steps); the state vector always carries the true goal.
     `render_mode="rgb_array"` draws at `render_size` (default 4x the observation height,
     arena aspect ratio); `"human"` opens a pygame window.
 
@@ -228,7 +231,11 @@ class OrbCatchEnv(gym.Env):
         return Rasteriser(self.spec_level, self.world.width, ARENA_HEIGHT, size)
 
     def _draw(self, raster: Rasteriser) -> np.ndarray:
-        goal = self.goal if self.spec_level.show_goal_cue else None
+        cue = self.spec_level.show_goal_cue
+        if cue in (False, True):
+            goal = self.goal if cue else None
+        else:  # the goal-cue test: the band lies ("wrong") or stops following the goal ("frozen")
+            goal = 1 - self.goal if cue == "wrong" else 0
         return raster.draw(self.world.basket_x, self.world.orb_cache, goal)
 
     def _observation(self) -> np.ndarray:

@@ -18,6 +18,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from orbcatch.experiment.evaluation import evaluate
 from orbcatch.tabular.agents import AGENTS, Solution
 from orbcatch.tabular.display import format_table, heatmap_figure
 from orbcatch.tabular.worlds import WORLDS, World
@@ -84,10 +85,8 @@ def validate(cfg: Any) -> tuple[str, dict[str, Any], str, dict[str, Any]]:
 
 
 def evaluate_greedy(world: World, policy: np.ndarray, episodes: int, seed: int) -> dict[str, Any]:
-    """The project's one evaluation protocol (``orbcatch.evaluation``): episodes with seeds seed,
+    """The project's one evaluation protocol (``orbcatch.experiment.evaluation``): episodes with seeds seed,
     seed + 1, ... on the world's own (unshaped) reward, acting by the greedy policy table."""
-    from orbcatch.evaluation import evaluate
-
     def make_eval_env(render_mode: str | None = None) -> gym.Env:
         env = world.make_env(False)
         env = gym.wrappers.TransformObservation(env, np.asarray, env.observation_space)  # obs[None] works

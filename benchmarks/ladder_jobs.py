@@ -1,0 +1,73 @@
+"""The runs of the goal-ladder benchmark (benchmarks/ladder.py): names, train.py overrides, budgets.
+
+Every run is ``python train.py <overrides> seed=S torch_threads=1 progress=false
+eval.video=false run_dir=<out>/<name>``; evaluations use the config's protocol (10 greedy
+episodes, seeds 1000000...).  The budgets are the measured ones of docs/ladder.md.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+COMMON = ["torch_threads=1", "progress=false", "eval.video=false"]
+STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4"]
+ARENA2X = ["experiment=arena2x"]
+LEVEL5 = "kwargs.level={base: 5}"  # evaluate.py env_set: a curriculum checkpoint on level 5
+
+
+@dataclass(frozen=True)
+class Job:
+    name: str  # run directory under the output folder, without the seed suffix
+    group: str  # pixels | state | cue | curriculum
+    row: str  # the table row: level1 ... level5, arena2x
+    overrides: tuple[str, ...]
+    seeds: tuple[int, ...] = (0,)
+    note: str = ""
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def run_dir(self, out: Path, seed: int) -> Path:
+        return out / f"{self.name}_s{seed}"
+
+    def command(self, out: Path, seed: int) -> list[str]:
+        return ["train.py", *self.overrides, f"seed={seed}", *COMMON, f"run_dir={self.run_dir(out, seed)}"]
+
+
+def _level(n: int) -> list[str]:
+    return [] if n == 1 else [f"experiment=level{n}"]
+
+
+PIXEL_STEPS = {"level1": 50_000, "level2": 80_000, "level3": 80_000, "level4": None,
+               "level5": 80_000, "arena2x": 60_000}  # None: the preset's own total_steps
+ROWS = ["level1", "level2", "level3", "level4", "level5", "arena2x"]
+
+
+def jobs() -> list[Job]:
+    out = []
+    for row in ROWS:
+        base = ARENA2X if row == "arena2x" else _level(int(row[-1]))
+        steps = PIXEL_STEPS[row]
+        budget = [f"total_steps={steps}"] if steps else []
+        out.append(Job(f"pix_{row}", "pixels", row, (*base, *budget)))
+        out.append(Job(f"state_{row}", "state", row, (*base, *STATE, "total_steps=20000",
+                                                      "agent.learning_starts=1000", "eval.every_steps=5000"),
+                       seeds=(0, 1, 2)))
+    out.append(Job("pix_level4_nocue", "cue", "level4",
+                   ("experiment=level4", "total_steps=80000", "env.kwargs.level.show_goal_cue=false"),
+                   note="trained without the cue band"))
+    cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
+    out.append(Job("cur_curriculum", "curriculum", "level5", cur, note="levels 1 -> 5"))
+    out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"),
+                   note="level 5 only"))
+    return out
+
+
+def compose(overrides: list[str] | tuple[str, ...]) -> Any:
+    """The resolved train.py config of ``overrides`` (Hydra's compose API on conf/)."""
+    from hydra import compose as hydra_compose
+    from hydra import initialize_config_dir
+
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base=None):
+        return hydra_compose("config", overrides=list(overrides))

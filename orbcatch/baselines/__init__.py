@@ -1,0 +1,1 @@
+"""Baselines from libraries, run on our pipeline like for like: stable-baselines3 DQN."""

@@ -1,0 +1,200 @@
+"""The run context: what every agent's loop is given, built once before the agent.
+
+``<run dir>/`` holds ``.hydra/`` (the resolved config), ``tb/`` (TensorBoard events),
+``checkpoints/last.pt`` and ``best.pt``, ``eval.gif`` and ``eval.json``.  ``eval.json``
+is written last, atomically, and only by a run that finished: a failed run leaves no result.
+
+A loop uses the context for everything that is not learning: the env factory, logging,
+evaluation on the shared protocol, checkpoints, and ``finish``.  Hooks (the curriculum, a
+benchmark's timer) see every evaluation through ``after_evaluation``; they never patch the
+context.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any, Protocol
+
+import gymnasium as gym
+import numpy as np
+import torch
+from omegaconf import DictConfig, OmegaConf
+
+from orbcatch.config.build import env_factory
+from orbcatch.errors import OrbCatchError
+from orbcatch.experiment.checkpoint import save_checkpoint
+from orbcatch.experiment.debug import DebugLogger, QValueRecorder, action_names
+from orbcatch.experiment.evaluation import evaluate
+from orbcatch.experiment.logger import RunLogger
+from orbcatch.experiment.record import Every, RunRecord
+from orbcatch.experiment.seeding import rng_states, set_rng_states
+from orbcatch.experiment.video import write_video
+
+log = logging.getLogger("orbcatch")
+
+
+class TrainingDiverged(OrbCatchError, RuntimeError):
+    def __init__(self, step: int, loss: float) -> None:
+        super().__init__(f"the TD loss became {loss} at step {step}: training stopped, the last good "
+                         "checkpoint (if any) is kept in checkpoints/; try a lower agent.lr or agent.max_grad_norm")
+
+
+class Hook(Protocol):
+    """Sees the run: ``start`` once (after a resume), ``after_evaluation`` after each evaluation."""
+
+    def start(self, ctx: RunContext) -> None: ...
+    def after_evaluation(self, ctx: RunContext, result: dict[str, Any], step: int) -> None: ...
+
+
+def write_json(data: dict[str, Any], path: Path) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(json.dumps(data, indent=2))
+    os.replace(tmp, path)
+
+
+class RunContext:
+    def __init__(self, cfg: DictConfig, run_dir: Path, device: torch.device,
+                 resume_state: dict[str, Any] | None = None, hooks: list[Hook] | None = None) -> None:
+        self.cfg, self.dir, self.device, self.resume_state = cfg, Path(run_dir), device, resume_state
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self.env_factory: Callable[..., gym.Env] = env_factory(cfg)
+        self.env_version = 0  # bumped when a hook changes the env (the curriculum's next level)
+        step0 = resume_state["global_step"] if resume_state else 0
+        self.logger = RunLogger(self.dir, cfg.total_steps, cfg.progress, purge_step=step0 or None)
+        self.record = RunRecord(resume_state)
+        self.eval_due, self.checkpoint_due = Every(cfg.eval.every_steps, step0), Every(cfg.checkpoint.every_steps, step0)
+        self.eval_tags: dict[str, Any] = {}  # added to every history entry, e.g. the curriculum level
+        self.hooks = list(hooks or [])
+        self.last_tick, self.sps, self.debug = 0.0, 0.0, None
+        for hook in self.hooks:
+            hook.start(self)
+
+    def set_env(self, cfg: DictConfig, **tags: Any) -> None:
+        """A hook's new env (same spaces): loops rebuild their envs when ``env_version`` changes."""
+        self.env_factory, self.env_version = env_factory(cfg), self.env_version + 1
+        self.eval_tags.update(tags)
+
+    # --- start / resume -----------------------------------------------------------------
+    def log_start(self, network: torch.nn.Module | None, memory: Any | None = None) -> None:
+        """``network`` None: an agent without torch parameters (tree-based FQI)."""
+        cfg = self.cfg
+        log.info("run dir: %s", self.dir)
+        log.info("env: %s %s | preprocess: %s | agent: %s | device: %s", cfg.env.id,
+                 cfg.env.get("kwargs", {}).get("level", {}).get("name", ""), dict(cfg.get("preprocess", {})),
+                 cfg.agent.name, self.device)
+        if network is None:
+            log.info("model: %s regressor", cfg.agent.get("regressor"))
+        else:
+            log.info("model: %s (%s parameters)", cfg.model._target_, f"{sum(p.numel() for p in network.parameters()):,}")
+        if memory is not None:
+            log.info("replay memory: %s transitions x %.0f bytes = %.2f GiB", f"{cfg.agent.buffer_size:,}",
+                     memory.bytes_per_transition, memory.nbytes_planned / 2**30)
+        self.logger.hyperparameters(OmegaConf.to_container(cfg, resolve=True),
+                                    {"eval/return_mean": 0.0, "eval/catch_rate": 0.0})
+
+    def restore(self, agent: Any, memory: Any | None = None) -> int:
+        """Load the resumed state into the agent (and memory); returns the global step."""
+        state = self.resume_state
+        if not state:
+            return 0
+        agent.load_state_dict(state["agent"])
+        set_rng_states(state["rng_states"])
+        if memory is not None and state.get("memory") is not None:
+            memory.load_state_dict(state["memory"])
+        log.info("resumed from %s at step %d", state["path"], state["global_step"])
+        return int(state["global_step"])
+
+    # --- logging ------------------------------------------------------------------------
+    def log_episodes(self, final_info: dict[str, Any], mask: np.ndarray, step: int) -> None:
+        for i in np.flatnonzero(mask):
+            episode = final_info["episode"]
+            score = float(final_info["game_score"][i]) if "game_score" in final_info else float(episode["r"][i])
+            self.record.add_episode(score)
+            self.logger.scalars({"charts/episodic_game_score": score,
+                                 "charts/episodic_return": float(episode["r"][i]),
+                                 "charts/episodic_length": float(episode["l"][i])}, step)
+            if "catches" in final_info:
+                caught, missed = int(final_info["catches"][i]), int(final_info["misses"][i])
+                self.logger.scalar("charts/catch_rate", caught / max(caught + missed, 1), step)
+
+    def log_learner(self, out: dict[str, Any], agent: Any, step: int, obs: np.ndarray | None = None) -> None:
+        """Scalars, and (experiment/debug.py) histograms and the frame stack of the replay sample ``obs``."""
+        self.logger.scalars({"losses/td_loss": out["td_loss"], "losses/q_values": out["q_values"],
+                             "losses/grad_norm": out["grad_norm"], "losses/target_lag": agent.target_lag()}, step)
+        self.logger.scalar("charts/SPS", self.sps, step)
+        if self.debug is None:
+            self.debug = DebugLogger(self.logger, self.dir, self.cfg.total_steps // 10, self.cfg.total_steps // 50)
+        self.debug.log(out, agent, step, obs)
+
+    def tick(self, step: int, epsilon: float, sps: float) -> None:
+        now = time.perf_counter()
+        if now - self.last_tick < 1.0:
+            return
+        self.last_tick, self.sps = now, sps
+        self.logger.scalar("charts/epsilon", epsilon, step)
+        self.logger.progress(step, sps=sps, score=self.record.recent_score(), eps=epsilon)
+
+    # --- evaluation and checkpoints -----------------------------------------------------
+    def maybe_evaluate(self, agent: Any, step: int, memory: Any | None = None) -> dict[str, Any] | None:
+        """Evaluate and checkpoint when due; returns the evaluation's result, if one ran."""
+        result = None
+        if self.eval_due.due(step) and step < self.cfg.total_steps:  # the final evaluation is finish()'s
+            result = self.evaluate(agent, step)
+        if self.checkpoint_due.due(step):
+            self.save(agent, step, memory, "last.pt")
+        return result
+
+    def evaluate(self, agent: Any, step: int, video: bool = False) -> dict[str, Any]:
+        e, start = self.cfg.eval, time.perf_counter()
+        recorder = QValueRecorder(agent) if video and hasattr(agent, "q_values") else None
+        rng = np.random.default_rng(e.seed)  # its own draws: evaluating never shifts training's
+        result = evaluate(lambda obs: agent.act(obs, e.epsilon, rng), self.env_factory, e.episodes, e.seed, video,
+                          recorder)
+        if recorder is not None:  # Q(s, a) of each action beside each frame of the video
+            names = action_names(self.cfg.env.get("family"), len(recorder.q_values[0]))
+            result["frames"] = recorder.annotate(result["frames"], names)
+        figures = {"eval/return_mean": result["return_mean"], "eval/return_std": result["return_std"]}
+        if "catch_rate" in result:
+            figures["eval/catch_rate"] = result["catch_rate"]
+        self.logger.scalars(figures, step)
+        best = self.record.add_evaluation(step, result, time.perf_counter() - start, dict(self.eval_tags))
+        log.info("eval @ %d: game score %.2f +- %.2f%s", step, result["return_mean"], result["return_std"],
+                 f", catch rate {result['catch_rate']:.1%}" if "catch_rate" in result else "")
+        if best:
+            self.save(agent, step, None, "best.pt")
+        for hook in self.hooks:
+            hook.after_evaluation(self, result, step)
+        return result
+
+    def save(self, agent: Any, step: int, memory: Any | None, name: str) -> Path:
+        state = {"agent": agent.state_dict(), "agent_name": self.cfg.agent.name, "global_step": step,
+                 "config": OmegaConf.to_container(self.cfg, resolve=True), "rng_states": rng_states(),
+                 **self.record.state_dict(),
+                 "memory": memory.state_dict() if memory is not None and self.cfg.checkpoint.save_replay else None}
+        return save_checkpoint(state, self.dir / "checkpoints" / name)
+
+    def finish(self, agent: Any, step: int, memory: Any | None = None, extra: dict[str, Any] | None = None) -> dict[str, Any]:
+        """Final evaluation (with video), last checkpoint, then eval.json: the run's result."""
+        result = self.evaluate(agent, step, video=bool(self.cfg.eval.video))
+        frames = result.pop("frames", None)
+        if frames:
+            write_video(frames[:400], self.dir / "eval.gif", fps=20)
+            self.logger.video("eval/video", frames[:400], step, fps=20)
+        self.save(agent, step, memory, "last.pt")
+        r, wall = self.record, self.record.wall_seconds()
+        key = "catch_rate" if self.cfg.env.get("family") == "orbcatch" else "return_mean"
+        result.update({"agent": self.cfg.agent.name, "env": self.cfg.env.id, "seed": self.cfg.seed,
+                       "env_steps": int(step), "wall_seconds": wall, "eval_seconds": r.eval_seconds,
+                       "train_seconds": wall - r.eval_seconds, "sps": step / max(wall, 1e-9),
+                       "episodes_trained": r.episodes,
+                       "steps_to_threshold": r.steps_to_threshold(self.cfg.env.get("threshold"), key),
+                       "history": r.history, **(extra or {})})
+        result.setdefault("catch_rate", None)
+        self.logger.close()
+        write_json(result, self.dir / "eval.json")
+        return result

@@ -1,0 +1,1 @@
+"""Command-line tools: sanity checks, debugging, play, play against an agent, evaluate, sweep report."""
