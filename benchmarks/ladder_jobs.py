@@ -39,8 +39,8 @@ def _level(n: int) -> list[str]:
     return [] if n == 1 else [f"experiment=level{n}"]
 
 
-PIXEL_STEPS = {"level1": 50_000, "level2": 80_000, "level3": 80_000, "level4": None,
-               "level5": 80_000, "arena2x": 60_000}  # None: the preset's own total_steps
+PIXEL_STEPS = {"level1": 50_000, "level2": None, "level3": None, "level4": None,
+               "level5": None, "arena2x": None}  # None: the preset's own total_steps
 ROWS = ["level1", "level2", "level3", "level4", "level5", "arena2x"]
 
 
@@ -52,7 +52,7 @@ def jobs() -> list[Job]:
         budget = [f"total_steps={steps}"] if steps else []
         out.append(Job(f"pix_{row}", "pixels", row, (*base, *budget)))
         out.append(Job(f"state_{row}", "state", row, (*base, *STATE, "total_steps=20000",
-                                                      "agent.learning_starts=1000", "eval.every_steps=5000"),
+                                                      "agent.learning_starts=1000", "eval.every_steps=10000"),
                        seeds=(0, 1, 2)))
     out.append(Job("pix_level4_nocue", "cue", "level4",
                    ("experiment=level4", "total_steps=80000", "env.kwargs.level.show_goal_cue=false"),

@@ -7,8 +7,7 @@ import numpy as np
 import pytest
 
 import orbcatch  # noqa: F401
-from orbcatch.envs.expert import (ScriptedExpert, evaluate_policy, expert_trajectories,
-                                  predict_landings)
+from orbcatch.envs.expert import ScriptedExpert, evaluate_policy, expert_trajectories, predict_landings
 
 ARENA2X = {"base": 2, "name": "arena2x", "arena_scale": 2.0, "max_orbs": 5}
 # (level, the expert's least margin over random in mean game score on 3 evaluation episodes).

@@ -9,4 +9,5 @@ env:
       name: arena2x
       arena_scale: 2.0
       max_orbs: 5
-total_steps: 150000
+preset: {name: arena2x, env: level2}  # what the preset is for: env=<other> contradicts it
+total_steps: 60000

@@ -4,4 +4,5 @@
 defaults:
   - override /env: level2
 
-total_steps: 150000
+preset: {name: level2, env: level2}  # what the preset is for: env=<other> contradicts it
+total_steps: 80000

@@ -4,4 +4,5 @@
 defaults:
   - override /env: level3
 
-total_steps: 150000
+preset: {name: level3, env: level3}  # what the preset is for: env=<other> contradicts it
+total_steps: 80000

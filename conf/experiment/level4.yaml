@@ -4,4 +4,5 @@
 defaults:
   - override /env: level4
 
+preset: {name: level4, env: level4}  # what the preset is for: env=<other> contradicts it
 total_steps: 150000

@@ -4,4 +4,5 @@
 defaults:
   - override /env: level5
 
-total_steps: 150000
+preset: {name: level5, env: level5}  # what the preset is for: env=<other> contradicts it
+total_steps: 80000

@@ -1,0 +1,216 @@
+"""The goal ladder, learned: DQN on levels 1-5 and a 2x arena, beside random and a scripted expert.
+
+    python benchmarks/ladder.py run [--group pixels state cue curriculum] [--out outputs/ladder]
+    python benchmarks/ladder.py collect [--out outputs/ladder]
+
+``run`` trains every job of ``benchmarks/ladder_jobs.py`` one at a time (one core each,
+``torch_threads=1``) and skips a run directory that already holds ``eval.json``, so finished
+runs are collected, never rerun.  ``collect`` reads the run directories, evaluates the random
+agent and the scripted expert (``orbcatch.envs.expert``) on the same evaluation episodes
+(``eval.seed``, ``eval.episodes``, the run's frame skip), runs ``evaluate.py`` for the goal-cue
+test (level 4 with the band hidden, wrong or frozen) and for the curriculum runs on level 5,
+and writes ``ladder_tables.md`` and the learning-curve picture ``docs/images/ladder_curves.png``.
+Cells are the median and [min, max] over the seeds that finished (``n`` says how many).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from ladder_jobs import LEVEL5, ROOT, ROWS, Job, compose, jobs  # noqa: E402
+
+CUE_MODES = {"shown": None, "hidden": "false", "wrong": "wrong", "frozen": "frozen"}
+
+
+def load(path: Path) -> dict[str, Any] | None:
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def finished(job: Job, out: Path) -> list[dict[str, Any]]:
+    runs = []
+    for seed in job.seeds:
+        result = load(job.run_dir(out, seed) / "eval.json")
+        if result is not None:
+            runs.append({**result, "seed": seed, "run_dir": str(job.run_dir(out, seed))})
+    return runs
+
+
+def bad_catches(result: dict[str, Any]) -> int:
+    """Bad orbs caught, exactly: game score = catches - misses - bad catches, summed over episodes."""
+    return int(round(result["catches"] - result["misses"] - sum(result["scores"])))
+
+
+def run(groups: list[str], out: Path, only: list[str] | None = None) -> None:
+    """Train the missing runs of ``groups`` (or exactly the run names ``only``, in that order)."""
+    todo = [(job, seed) for job in jobs() if job.group in groups for seed in job.seeds]
+    if only:
+        named = {f"{job.name}_s{seed}": (job, seed) for job, seed in todo}
+        unknown = sorted(set(only) - set(named))
+        if unknown:
+            raise SystemExit(f"error: unknown run name(s) {unknown}; allowed: {sorted(named)}")
+        todo = [named[name] for name in only]
+    for job, seed in todo:
+        if (job.run_dir(out, seed) / "eval.json").is_file():
+            continue
+            log = out / f"{job.name}_s{seed}.log"
+            print(f"running {job.name} seed {seed} (log {log})", flush=True)
+            with open(log, "w") as fh:
+                subprocess.run([sys.executable, *job.command(out, seed)], cwd=ROOT, stdout=fh,
+                               stderr=subprocess.STDOUT, check=False)
+
+
+def baselines(out: Path) -> dict[str, Any]:
+    """Random agent and scripted expert per row, on the evaluation episodes of the pixel runs."""
+    from omegaconf import OmegaConf
+
+    from orbcatch.envs.expert import evaluate_policy
+
+    cache = out / "baselines.json"
+    cached = load(cache) or {}
+    for job in jobs():
+        if job.group != "pixels" or job.row in cached:
+            continue
+        cfg = compose(job.overrides)
+        level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
+        args = dict(level=level, episodes=int(cfg.eval.episodes), seed=int(cfg.eval.seed),
+                    frame_skip=int(cfg.preprocess.frame_skip), max_episode_steps=int(cfg.env.max_episode_steps))
+        cached[job.row] = {name: evaluate_policy(name, **args) for name in ("random", "expert", "expert_cue")}
+    cache.write_text(json.dumps(cached, indent=1))
+    return cached
+
+
+def evaluate(run_dir: str, dest: Path, env_set: list[str]) -> dict[str, Any] | None:
+    """``evaluate.py`` on a run's last checkpoint (cached in ``dest``)."""
+    if load(dest / "eval_last.json") is None and Path(run_dir, "checkpoints", "last.pt").is_file():
+        sets = "[" + ",".join(f"'{s}'" for s in env_set) + "]"
+        subprocess.run([sys.executable, "evaluate.py", f"checkpoint={run_dir}", "which=last", "episodes=10",
+                        "seed=1000000", "video=false", f"out={dest}", f"env_set={sets}"],
+                       cwd=ROOT, check=False, capture_output=True)
+    return load(dest / "eval_last.json")
+
+
+def cell(values: list[float], fmt: str = "{:.1f}") -> str:
+    if not values:
+        return "not run"
+    if len(values) == 1:
+        return fmt.format(values[0])
+    return f"{fmt.format(np.median(values))} [{fmt.format(min(values))}, {fmt.format(max(values))}]"
+
+
+def ladder_table(out: Path, base: dict[str, Any], group: str) -> list[str]:
+    by_row = {j.row: j for j in jobs() if j.group == group}
+    lines = ["| level | n | DQN game score | good caught | bad caught / ep. | env steps | wall-clock "
+             "| random | expert | DQN / expert | (DQN - random) / (expert - random) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for row in ROWS:
+        runs, b = finished(by_row[row], out), base.get(row, {})
+        scores = [r["return_mean"] for r in runs]
+        rnd, exp = b.get("random", {}).get("return_mean"), b.get("expert", {}).get("return_mean")
+        frac = [s / exp for s in scores] if exp else []
+        norm = [(s - rnd) / (exp - rnd) for s in scores] if exp is not None and rnd is not None else []
+        bad = [bad_catches(r) / r["episodes"] for r in runs]
+        lines.append(
+            f"| {row} | {len(runs)} | {cell(scores)} | {cell([100 * r['catch_rate'] for r in runs], '{:.0f}%')} "
+            f"| {cell(bad, '{:.2f}')} | {cell([r['env_steps'] for r in runs], '{:,.0f}')} "
+            f"| {cell([r['wall_seconds'] / 60 for r in runs], '{:.1f} min')} "
+            f"| {rnd if rnd is None else f'{rnd:.1f}'} | {exp if exp is None else f'{exp:.1f}'} "
+            f"| {cell(frac, '{:.2f}')} | {cell(norm, '{:.2f}')} |")
+    return lines
+
+
+def cue_table(out: Path) -> list[str]:
+    seeing = {j.name: j for j in jobs()}["pix_level4"]
+    lines = ["| level-4 agent | cue at evaluation | game score | good caught | bad caught / ep. |",
+             "|---|---|---|---|---|"]
+    for r in finished(seeing, out)[:1]:
+        for mode, value in CUE_MODES.items():
+            env_set = [] if value is None else [f"kwargs.level.show_goal_cue={value}"]
+            res = evaluate(r["run_dir"], out / "cue_evals" / mode, env_set)
+            if res:
+                lines.append(f"| trained seeing the band ({res['env_steps']:,} steps) | {mode} | "
+                             f"{res['return_mean']:.1f} | {100 * res['catch_rate']:.0f}% | "
+                             f"{bad_catches(res) / res['episodes']:.2f} |")
+        at = [h for h in r["history"] if h["step"] == 80_000]
+        if at:
+            lines.append(f"| trained seeing the band, its evaluation at 80,000 steps | shown | "
+                         f"{at[0]['return_mean']:.1f} | {100 * at[0]['catch_rate']:.0f}% | |")
+    for r in finished({j.name: j for j in jobs()}["pix_level4_nocue"], out):
+        lines.append(f"| trained without the band ({r['env_steps']:,} steps) | hidden | {r['return_mean']:.1f} "
+                     f"| {100 * r['catch_rate']:.0f}% | {bad_catches(r) / r['episodes']:.2f} |")
+    return lines
+
+
+def curriculum_table(out: Path) -> list[str]:
+    lines = ["| run | seed | final level | game score on level 5 | good caught | first eval on level 5 (step) "
+             "| wall-clock |", "|---|---|---|---|---|---|---|"]
+    for job in (j for j in jobs() if j.group == "curriculum"):
+        for r in finished(job, out):
+            res = evaluate(r["run_dir"], out / "cur_evals" / f"{job.name}_s{r['seed']}", [LEVEL5])
+            on5 = [h["step"] for h in r["history"] if h.get("level") == 5]
+            last = r["history"][-1].get("level") if r["history"] else None
+            score = f"{res['return_mean']:.1f} | {100 * res['catch_rate']:.0f}%" if res else "? | ?"
+            lines.append(f"| {job.note} | {r['seed']} | {last} | {score} | {on5[0] if on5 else 'never'} "
+                         f"| {r['wall_seconds'] / 60:.1f} min |")
+    return lines
+
+
+def curves(out: Path, base: dict[str, Any], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=False)
+    by = {(j.group, j.row): j for j in jobs()}
+    for ax, row in zip(axes.ravel(), ROWS, strict=True):
+        for group, style in (("pixels", "-o"), ("state", "--")):
+            for r in finished(by[(group, row)], out):
+                h = r["history"]
+                ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], style, ms=3,
+                        label=f"DQN {group} s{r['seed']}")
+        for name, colour in (("expert", "green"), ("random", "red")):
+            if row in base:
+                ax.axhline(base[row][name]["return_mean"], color=colour, ls=":", label=name)
+        ax.set_title(row)
+        ax.set_xlabel("agent steps")
+        ax.set_ylabel("game score (10 eval episodes)")
+    axes[0, 0].legend(fontsize=7)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=80)
+
+
+def collect(out: Path, images: Path) -> str:
+    base = baselines(out)
+    text = ["## Pixels", *ladder_table(out, base, "pixels"), "", "## State vector (MLP)",
+            *ladder_table(out, base, "state"), "", "## Goal cue (level 4)", *cue_table(out), "",
+            "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out)]
+    curves(out, base, images / "ladder_curves.png")
+    (out / "ladder_tables.md").write_text("\n".join(text) + "\n")
+    return "\n".join(text)
+
+
+def main(argv: list[str] | None = None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("command", choices=["run", "collect"])
+    p.add_argument("--out", type=Path, default=ROOT / "outputs" / "ladder")
+    p.add_argument("--group", nargs="*", default=["pixels", "state", "cue", "curriculum"])
+    p.add_argument("--images", type=Path, default=ROOT / "docs" / "images")
+    p.add_argument("--only", nargs="*", help="run names (e.g. pix_level2_s0), trained in this order")
+    args = p.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    if args.command == "run":
+        run(args.group, args.out.resolve(), args.only)
+    print(collect(args.out.resolve(), args.images))
+
+
+if __name__ == "__main__":
+    main()

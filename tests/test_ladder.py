@@ -1,0 +1,106 @@
+"""The ladder presets (conf/experiment/level2..5, arena2x), the goal-cue modes, the ladder benchmark."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from hydra import compose, initialize_config_dir
+from omegaconf import OmegaConf
+
+import orbcatch  # noqa: F401
+from orbcatch.envs.levels import LEVELS, make_level
+from orbcatch.envs.render import ORB_COLOURS
+
+ROOT = Path(__file__).resolve().parents[1]
+PRESETS = {"level2": 2, "level3": 3, "level4": 4, "level5": 5, "arena2x": 2}
+STEPS = {"level2": 80_000, "level3": 80_000, "level4": 150_000, "level5": 80_000, "arena2x": 60_000}
+TINY = ["total_steps=200", "agent.learning_starts=100", "agent.buffer_size=500", "eval.every_steps=0",
+        "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0", "torch_threads=1", "progress=false"]
+
+
+def composed(*overrides: str):
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base=None):
+        return compose("config", overrides=list(overrides), return_hydra_config=True)
+
+
+@pytest.mark.parametrize("name", sorted(PRESETS))
+def test_preset_composes_to_its_level_and_measured_budget(name):
+    cfg = composed(f"experiment={name}")
+    level = make_level(OmegaConf.to_container(cfg.env.kwargs.level, resolve=True))
+    base = LEVELS[PRESETS[name]]
+    if name == "arena2x":
+        assert (level.arena_scale, level.max_orbs, level.name) == (2.0, 5, "arena2x")
+        assert level.orb_speed == base.orb_speed and level.elasticity == base.elasticity
+    else:
+        assert level == base  # every field of LevelSpec N, nothing else changed
+    assert cfg.total_steps == STEPS[name] and cfg.env.kwargs.obs_type == "pixels"
+    assert cfg.preset.name == name and cfg.preset.env == cfg.hydra.runtime.choices.env
+    header = (ROOT / "conf/experiment" / f"{name}.yaml").read_text().split("defaults:")[0]
+    assert "Measured" in header and "min" in header  # what it reaches and in how long
+
+
+def test_a_contradicting_env_is_visible_in_the_composed_config():
+    """experiment=level4 env=level2: Hydra lets the command line win, so the preset's own record
+    (preset.env) and the chosen env disagree -- the check that refuses the run compares them."""
+    cfg = composed("experiment=level4", "env=level2")
+    assert cfg.preset.env == "level4" and cfg.hydra.runtime.choices.env == "level2"
+    assert cfg.env.kwargs.level.name == "level2"  # what would silently be trained without the check
+
+
+@pytest.mark.xfail(strict=True, reason="needs the preset.env check in the config checks (issue 13 report)")
+def test_train_refuses_a_preset_with_a_contradicting_env(tmp_path):
+    proc = subprocess.run([sys.executable, "train.py", "experiment=level4", "env=level2", *TINY,
+                           f"run_dir={tmp_path / 'run'}"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and not (tmp_path / "run" / "eval.json").exists()
+    assert "experiment=level4" in proc.stderr and "env=level2" in proc.stderr
+
+
+@pytest.mark.parametrize("name", sorted(PRESETS))
+def test_tiny_run_of_each_preset(tmp_path, name):
+    run = tmp_path / name
+    proc = subprocess.run([sys.executable, "train.py", f"experiment={name}", *TINY, f"run_dir={run}"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    result = json.loads((run / "eval.json").read_text())
+    assert result["env_steps"] == 200 and result["episodes"] == 1
+    assert (run / "checkpoints" / "last.pt").is_file()
+    lives = LEVELS[PRESETS[name]].lives  # an untrained greedy agent: the episode ends on lives
+    assert result["misses"] <= lives and result["return_mean"] >= -lives - 10
+
+
+def _band(mode, goal: int) -> np.ndarray:
+    env = gym.make("orbcatch/OrbCatch-v0", level=4, show_goal_cue=mode).unwrapped
+    env.reset(seed=0)
+    env.goal = goal
+    return env._observation()
+
+
+@pytest.mark.parametrize("goal", [0, 1])
+def test_goal_cue_modes_draw_the_band_they_name(goal):
+    shown, wrong, frozen, hidden = (_band(m, goal) for m in (True, "wrong", "frozen", False))
+    assert (shown[0] == ORB_COLOURS[goal]).all() and (wrong[0] == ORB_COLOURS[1 - goal]).all()
+    assert (frozen[0] == ORB_COLOURS[0]).all() and not (hidden[0] == ORB_COLOURS[goal]).all()
+    assert np.array_equal(shown[3:], wrong[3:]) and np.array_equal(shown[3:], hidden[3:])  # band only
+
+
+def test_goal_cue_mode_is_checked():
+    with pytest.raises(ValueError, match="show_goal_cue"):
+        make_level(4, show_goal_cue="sometimes")
+
+
+def test_ladder_bad_catch_count_is_exact():
+    """benchmarks/ladder.py counts bad catches from eval.json: score = caught - missed - bad."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder import bad_catches, cell
+
+    from orbcatch.envs.expert import evaluate_policy
+
+    result = evaluate_policy("random", 4, episodes=4)
+    assert bad_catches(result) == result["bad_catches"] > 0
+    assert cell([1.0, 3.0, 2.0]) == "2.0 [1.0, 3.0]" and cell([]) == "not run"
