@@ -24,7 +24,7 @@ from orbcatch.training import train
 
 ROOT = Path(__file__).resolve().parents[1]
 CHECKS = {
-    "cartpole": (["env=cartpole"], "return_mean", 475.0),
+    "cartpole": (["experiment=cartpole_dqn"], "return_mean", 475.0),
     "level1": ([], "catch_rate", 0.9),
 }
 

@@ -1,6 +1,6 @@
 """Where a training run's time goes: wall-clock per call of the loop's parts, per env step.
 
-    python -m benchmarks.profile_loop env=cartpole model.hidden_sizes=[64,64] total_steps=20000
+    python -m benchmarks.profile_loop experiment=cartpole_dqn model.hidden_sizes=[64,64] total_steps=20000
     python -m benchmarks.profile_loop env=level1 total_steps=8000 agent.learning_starts=1000
 
 Wraps ``DQNAgent.act / update_many / sync_target``, ``ReplayMemory.add / sample``, the vector

@@ -3,13 +3,13 @@
 # command line, e.g. `python train.py env=level3 model=nature_cnn agent.lr=1e-4`.
 defaults:
   - _self_               # first: every group below (and experiment) may override these keys
-  - agent: dqn_pixels     # DQN + Double + 3-step returns; env=cartpole brings agent=dqn
+  - agent: dqn_pixels     # DQN + Double + 3-step returns (conf/agent/dqn_pixels.yaml)
   - exploration: epsilon_greedy   # the online agents' policy; exploration._target_=yours
   - model: small_cnn
   - reward: potential
   - preprocess: gray64_stack4   # gray 64x64 x 4, frame skip 4
-  - env: level1          # after agent/model: an env file may bring tuned defaults (cartpole)
-  - experiment: null     # presets, e.g. experiment=quick
+  - env: level1          # after model/preprocess/reward: an env file may set what it needs (cartpole: mlp)
+  - experiment: null     # presets, e.g. experiment=quick, experiment=cartpole_dqn
   - override hydra/launcher: joblib   # `-m` sweeps run as local parallel processes
 
 seed: 0
@@ -21,6 +21,7 @@ num_envs: 1               # parallel envs (Gymnasium SyncVectorEnv)
 torch_threads: 0          # 0: torch's default (all cores); multirun jobs default to 1
 keep_heap: true           # glibc malloc keeps freed memory: ~8% faster pixel training (orbcatch/experiment/allocator.py)
 progress: true            # live progress bar (step, SPS, game score, epsilon)
+preset: {name: null, requires: {}}   # set by experiment presets: the keys they are meant for
 skip_finished: true       # a run dir that already holds eval.json is not trained again (sweep resume)
 
 # The assignment's plug-in slots (docs/assignment.md): one `_target_` override each.

@@ -1,7 +1,10 @@
 # @package _global_
-# CartPole in seconds: the budget of the tests' sweeps (python train.py -m +sweep=tiny).
+# CartPole DQN in seconds: the budget of the tests' sweeps (python train.py -m +sweep=tiny).
 defaults:
-  - override /env: cartpole
+  - cartpole_dqn   # the DQN preset at a tiny budget
+
+preset:
+  name: tiny
 
 total_steps: 300
 agent:

@@ -5,7 +5,7 @@
 #   python train.py -m +sweep=optuna_dqn
 #   python train.py -m +sweep=optuna_dqn env=level1 hydra.sweeper.study_name=dqn_level1
 defaults:
-  - override /env: cartpole
+  - override /experiment: cartpole_dqn
   - override /hydra/sweeper: optuna
 
 eval:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
 from orbcatch.errors import ConfigError
 
@@ -12,7 +12,20 @@ def require(ok: bool, key: str, value, allowed: str) -> None:
         raise ConfigError(f"{key} = {value!r} is out of range; allowed: {allowed}")
 
 
+def check_preset(cfg: DictConfig) -> None:
+    """An ``experiment=`` preset is tuned for some agents and envs (``preset.requires``): combined
+    with another (``experiment=cartpole_dqn agent=nfq``) its keys would not mean the same."""
+    preset = cfg.get("preset") or {}
+    for key, allowed in (preset.get("requires") or {}).items():
+        value = OmegaConf.select(cfg, key)
+        if value not in list(allowed):
+            raise ConfigError(f"experiment={preset.get('name')} is a preset for {key} in {list(allowed)}, but "
+                              f"{key} = {value!r}; allowed: one of {list(allowed)}, or drop experiment="
+                              f"{preset.get('name')}")
+
+
 def check_common(cfg: DictConfig) -> None:
+    check_preset(cfg)
     require(isinstance(cfg.seed, int) and cfg.seed >= 0, "seed", cfg.seed, "an integer >= 0")
     require(isinstance(cfg.total_steps, int) and cfg.total_steps > 0, "total_steps", cfg.total_steps, "an integer > 0")
     require(isinstance(cfg.num_envs, int) and cfg.num_envs >= 1, "num_envs", cfg.num_envs, "an integer >= 1")

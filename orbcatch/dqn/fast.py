@@ -11,8 +11,8 @@ Three tricks, each measured in docs/benchmark.md and each tested against the tex
    CartPole update.
 3. **A burst of updates with one target forward**: theta^- does not change between the
    ``gradient_steps`` updates of one learning step (it is synced by env steps), so
-   Q(s', .; theta^-) of all their minibatches comes from one forward pass.  Sampling
-   ``n x batch`` indices at once draws the same numbers as ``n`` draws of ``batch``.
+   Q(s', .; theta^-) of all their minibatches comes from one forward pass; the minibatches
+   are drawn as ``n`` draws of ``batch`` (the textbook's numbers) and gathered at once.
 
 ``select_impl`` picks this class only where it is the same computation: the config's own
 agent (not a subclass), and a network whose parameters can share one vector.
@@ -77,7 +77,7 @@ class FastDQNAgent(DQNAgent):
         and updated as one burst (prioritized replay: priorities change between updates)."""
         if memory.tree is not None:  # prioritized replay
             return super().learn(memory, n_updates, batch_size, beta)
-        batch = memory.sample(batch_size * n_updates, beta)
+        batch = memory.sample_many(n_updates, batch_size)
         return self.update_many(batch, n_updates), batch
 
     def update_many(self, batch: ReplayBatch, n_updates: int) -> dict[str, Any]:

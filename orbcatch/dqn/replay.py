@@ -173,6 +173,18 @@ class ReplayMemory:
             weights = (w / w.max()).astype(np.float32)
         return self._gather(rows, cols, weights)
 
+    def sample_many(self, n: int, batch_size: int) -> ReplayBatch:
+        """``n`` uniform minibatches as one batch of ``n * batch_size``: the same draws as ``n``
+        calls of ``sample(batch_size)``, gathered at once (the speed path's burst, dqn/fast.py)."""
+        if self.tree is not None:
+            raise ValueError("sample_many is for uniform replay; prioritized replay samples one minibatch at a time")
+        if not self.sampleable.any():
+            raise ValueError("replay memory holds no sampleable transition yet; "
+                             "allowed: sample after agent.learning_starts steps")
+        draws = [self._uniform(batch_size) for _ in range(n)]
+        rows, cols = np.concatenate([r for r, _ in draws]), np.concatenate([c for _, c in draws])
+        return self._gather(rows, cols, np.ones(n * batch_size, dtype=np.float32))
+
     def _uniform(self, batch_size: int) -> tuple[np.ndarray, np.ndarray]:
         filled = np.minimum(self.written, self.cap)
         rows = np.empty(batch_size, dtype=np.int64)

@@ -18,6 +18,7 @@ from typing import Any
 import imageio.v2 as imageio
 import numpy as np
 import torch
+from PIL import Image, ImageDraw
 
 from orbcatch.envs import ACTION_NAMES
 
@@ -60,8 +61,6 @@ def action_names(env_family: str | None, n_actions: int) -> list[str]:
 def annotate(frame: np.ndarray, q_values: Sequence[float], action: int, names: Sequence[str]) -> np.ndarray:
     """``frame`` (H, W, 3) with a panel on its right: one bar per action, length
     (Q(s, a) - min_a Q) / (max_a Q - min_a Q), its value, the chosen action in yellow."""
-    from PIL import Image, ImageDraw
-
     frame = np.asarray(frame)
     if frame.ndim == 2:
         frame = np.repeat(frame[..., None], 3, axis=2)

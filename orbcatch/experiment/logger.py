@@ -17,8 +17,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from PIL import Image
+from tensorboard.compat.proto.summary_pb2 import Summary
 from torch.utils.tensorboard import SummaryWriter
 from torch.utils.tensorboard.summary import hparams
+from tqdm import tqdm
 
 
 def flatten(d: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
@@ -39,8 +42,6 @@ class RunLogger:
         self.writer = SummaryWriter(str(Path(run_dir) / "tb"), purge_step=purge_step)
         self.bar = None
         if progress:
-            from tqdm import tqdm
-
             self.bar = tqdm(total=total_steps, initial=purge_step or 0, unit="step", mininterval=1.0,
                             dynamic_ncols=True, leave=False)
 
@@ -66,9 +67,6 @@ class RunLogger:
 
     def video(self, tag: str, frames: list[np.ndarray], step: int, fps: int = 20) -> None:
         """An animated GIF in TensorBoard's Images tab (no moviepy needed)."""
-        from PIL import Image
-        from tensorboard.compat.proto.summary_pb2 import Summary
-
         images = [Image.fromarray(np.asarray(f)) for f in frames]
         buffer = io.BytesIO()
         images[0].save(buffer, format="GIF", save_all=True, append_images=images[1:],

@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+import imageio.v2 as imageio
 import numpy as np
 
 VIDEO_SUFFIXES = (".gif", ".mp4")
@@ -12,8 +13,6 @@ VIDEO_SUFFIXES = (".gif", ".mp4")
 
 def write_video(frames: Sequence[np.ndarray], path: str | Path, fps: int = 20) -> Path:
     """Write ``frames`` ((H, W, 3) uint8) to ``path``: a GIF, or an MP4 if imageio-ffmpeg is there."""
-    import imageio.v2 as imageio
-
     path = Path(path)
     if path.suffix not in VIDEO_SUFFIXES:
         raise ValueError(f"video file {str(path)!r}: unknown suffix; allowed: {list(VIDEO_SUFFIXES)}")

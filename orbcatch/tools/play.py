@@ -14,6 +14,7 @@ import argparse
 from pathlib import Path
 
 import gymnasium as gym
+import imageio.v2 as imageio
 
 import orbcatch
 import orbcatch.envs
@@ -45,8 +46,6 @@ def record(level: int | str, out: str | Path, steps: int = 400, seed: int = 0,
 
 def level_frames(out_dir: str | Path, steps: int = 40, seed: int = 0) -> list[Path]:
     """Save one frame of each level (after ``steps`` random steps) as ``levelN.png``."""
-    import imageio.v2 as imageio
-
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
