@@ -29,8 +29,14 @@ from pathlib import Path
 from typing import Any
 
 import torch
+from hydra.errors import HydraException
+from omegaconf.errors import OmegaConfBaseException
 
-from orbcatch import report
+from orbcatch.config.checks import check_common
+from orbcatch.config.compose import compose_config
+from orbcatch.errors import OrbCatchError
+from orbcatch.registry import lookup
+from orbcatch.tools import report
 
 ROOT = Path(__file__).resolve().parents[1]
 COLUMNS = ("agent", "env", "seed", "env_steps", "wall_seconds", "sps", "updates_per_s", "final_return_mean",
@@ -43,9 +49,10 @@ BATCH_AGENTS = ("nfq", "fqi_trees")  # fitted Q-iteration: the network (NFQ) or 
 # env presets: the overrides of every agent, the extras of dqn and sb3_dqn ("online") and of each
 # batch agent, the full budget
 ENVS: dict[str, dict[str, Any]] = {
-    # CartPole: the rl-baselines3-zoo settings (conf/env/cartpole.yaml) with SB3's default MlpPolicy
-    # net [64, 64]; --set model.hidden_sizes=[256,256] gives the zoo's own, matmul-bound net
+    # CartPole: the rl-baselines3-zoo settings (conf/experiment/cartpole_dqn.yaml) with SB3's default
+    # MlpPolicy net [64, 64]; --set model.hidden_sizes=[256,256] gives the zoo's own, matmul-bound net
     "cartpole": {"overrides": ["env=cartpole", "eval.every_steps=2500", "model.hidden_sizes=[64,64]"], "steps": 50000,
+                 "online": ["experiment=cartpole_dqn"],
                  # NFQ fits after every episode (growth 0, Riedmiller's loop): ~13 min per seed here.
                  # growth=0.03 (a fit per >= 3% new patterns) took ~5 min but reached 475 later
                  # (28k, 50k, never) -- fewer fits per env step cost data efficiency
@@ -162,27 +169,15 @@ def write_report(out: Path, env: str, rows: list[dict[str, Any]], results: list[
 def preflight(env: str, agents: list[str], steps: int, quick: bool, extra_set: list[str]) -> None:
     """Compose and check every agent's config here, so that a bad ``--set`` stops the benchmark
     with one line before the first run (not minutes later, in a job's traceback)."""
-    from hydra import compose, initialize_config_dir
-    from hydra.errors import HydraException
-    from omegaconf.errors import OmegaConfBaseException
-
-    from orbcatch import builders
-    from orbcatch.fitted_q.loop import check_nfq
-    from orbcatch.config.checks import ConfigError, check_common, check_dqn
-
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        for agent in agents:
-            try:
-                cfg = compose("config", overrides=job_overrides(env, agent, 0, steps, quick, extra_set))
-                check_common(cfg)
-                if agent in BATCH_AGENTS:
-                    probe = builders.env_factory(cfg)()
-                    check_nfq(cfg, probe.observation_space.shape)
-                    probe.close()
-                else:
-                    check_dqn(cfg)
-            except (HydraException, OmegaConfBaseException, ConfigError) as err:
-                raise SystemExit(f"benchmarks.agents: {agent}: {str(err).splitlines()[0]}") from None
+    for agent in agents:
+        try:
+            cfg = compose_config(job_overrides(env, agent, 0, steps, quick, extra_set))
+            check_common(cfg)
+            spec = lookup(cfg.agent.family)  # the agent's own checks, as train.py runs them
+            if spec.check is not None:
+                spec.check(cfg)
+        except (HydraException, OmegaConfBaseException, OrbCatchError) as err:
+            raise SystemExit(f"benchmarks.agents: {agent}: {str(err).splitlines()[0]}") from None
 
 
 def main(argv: list[str] | None = None) -> Path:

@@ -17,9 +17,9 @@ import platform
 import time
 from pathlib import Path
 
-from hydra import compose, initialize_config_dir
 from omegaconf import open_dict
 
+from orbcatch.config.compose import compose_config
 from orbcatch.training import train
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -43,8 +43,7 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|")
     passed = 0
     for seed in args.seeds:
-        with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-            cfg = compose("config", overrides=overrides + [f"seed={seed}", "progress=false"] + args.overrides)
+        cfg = compose_config(overrides + [f"seed={seed}", "progress=false"] + args.overrides)
         run_dir = ROOT / "outputs" / "learning" / f"{stamp}_{args.check}_seed{seed}"
         with open_dict(cfg):
             cfg.run_dir = str(run_dir)

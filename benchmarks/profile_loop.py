@@ -22,11 +22,11 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import gymnasium as gym  # noqa: E402
+from orbcatch.experiment.run import Run  # noqa: E402
 
 from benchmarks import job  # noqa: E402
 from orbcatch.dqn.agent import DQNAgent  # noqa: E402
 from orbcatch.dqn.replay import ReplayMemory  # noqa: E402
-from orbcatch.experiment.run import Run  # noqa: E402
 
 PARTS = [(DQNAgent, "act"), (DQNAgent, "update_many"), (DQNAgent, "sync_target"), (DQNAgent, "__init__"),
          (ReplayMemory, "add"), (ReplayMemory, "sample"), (gym.vector.SyncVectorEnv, "step"),

@@ -11,26 +11,22 @@ the ratio to one 84x84 frame (7,056 bytes; the issue's bound is 1.1 x that).
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
 import torch
-from hydra import compose, initialize_config_dir
+from stable_baselines3.common.vec_env import DummyVecEnv
 
-from orbcatch import builders
 from orbcatch.baselines.sb3_dqn import build_model, replay_bytes_per_transition
-
-CONF = Path(__file__).resolve().parents[1] / "conf"
+from orbcatch.config.build import env_factory
+from orbcatch.config.compose import compose_config
+from orbcatch.dqn.build import replay_memory
 
 
 def main(overrides: list[str]) -> dict[str, float]:
-    from stable_baselines3.common.vec_env import DummyVecEnv
-
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        cfg = compose("config", overrides=["agent=sb3_dqn", "env=level1", "preprocess=gray84_stack4",
-                                           "agent.buffer_size=1000", *overrides])
-    venv = DummyVecEnv([builders.env_factory(cfg)])
+    cfg = compose_config(["agent=sb3_dqn", "env=level1", "preprocess=gray84_stack4", "agent.buffer_size=1000",
+                          *overrides])
+    venv = DummyVecEnv([env_factory(cfg)])
     space = venv.observation_space
-    ours = builders.replay_memory(cfg, space, 1).bytes_per_transition
+    ours = replay_memory(cfg, space, 1).bytes_per_transition
     theirs = replay_bytes_per_transition(build_model(cfg, venv, torch.device("cpu"), warn=False))
     frame = 84 * 84
     print(f"observation {space.shape} {space.dtype}, buffer of {cfg.agent.buffer_size:,} transitions")

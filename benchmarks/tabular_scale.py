@@ -1,6 +1,6 @@
 """How far does classical DP go? Vectorised value iteration on large gridworlds.
 
-Deck 000, 'Efficiency of DP': "In practice, the classical DP can be applied to problems with a few
+Lecture 000, 'Efficiency of DP': "In practice, the classical DP can be applied to problems with a few
 million states." This script times ``value_iteration_vectorised`` on the large-gridworld generator
 (goal top right, 100 on entering it, gamma 0.9) to theta = 1e-6:
 

@@ -144,3 +144,23 @@ def test_textbook_and_fast_checkpoints_say_which_they_are():
     assert textbook.state_dict()["impl"] == "textbook" and fast.state_dict()["impl"] == "fast"
     with pytest.raises(ConfigError, match="agent.impl=fast to resume it"):
         textbook.load_state_dict(fast.state_dict())
+
+
+def test_the_students_hand_written_double_dqn_equals_the_built_in_one():
+    from examples.student.dqn import HandWrittenDoubleDQN
+
+    torch.manual_seed(0)
+    net = mlp((4,), 2, (16, 16))
+    built_in = DQNAgent(net, 2, double_dqn=True)
+    student = HandWrittenDoubleDQN(mlp((4,), 2, (16, 16)), 2)
+    student.q_network.load_state_dict(built_in.q_network.state_dict())
+    with torch.no_grad():  # theta != theta^-, so Double DQN's a* differs from DQN's
+        for p in built_in.target_network.parameters():
+            p.add_(0.3 * torch.randn_like(p))
+    student.target_network.load_state_dict(built_in.target_network.state_dict())
+    b = built_in.tensors(_memory(n_step=3).sample(256))
+    torch.testing.assert_close(student.td_target(b), built_in.td_target(b), rtol=0, atol=0)
+    plain = DQNAgent(mlp((4,), 2, (16, 16)), 2)
+    plain.q_network.load_state_dict(built_in.q_network.state_dict())
+    plain.target_network.load_state_dict(built_in.target_network.state_dict())
+    assert float((plain.td_target(b) - built_in.td_target(b)).abs().max()) > 1e-3  # not DQN's target

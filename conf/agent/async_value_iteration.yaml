@@ -1,4 +1,4 @@
-# Asynchronous DP (deck 000): single-state backups in random order or by largest Bellman error
+# Asynchronous DP (lecture 000): single-state backups in random order or by largest Bellman error
 family: tabular
 name: async_value_iteration
 gamma: 0.99

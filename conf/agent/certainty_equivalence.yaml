@@ -1,4 +1,4 @@
-# Certainty equivalence (deck 002): P_sa(s') = #(s,a,s') / #(s,a) from experience, then value iteration
+# Certainty equivalence (lecture 002): P_sa(s') = #(s,a,s') / #(s,a) from experience, then value iteration
 family: tabular
 name: certainty_equivalence
 gamma: 0.99

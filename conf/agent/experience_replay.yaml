@@ -1,4 +1,4 @@
-# Q-learning + experience replay run backwards over the stored learning paths (deck 000, 'ER-Algorithm')
+# Q-learning + experience replay run backwards over the stored learning paths (lecture 000, 'ER-Algorithm')
 family: tabular
 name: experience_replay
 gamma: 0.9

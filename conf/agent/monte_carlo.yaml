@@ -1,4 +1,4 @@
-# First-visit Monte Carlo evaluation of the uniformly random policy (deck 001 'Monte Carlo Sampling')
+# First-visit Monte Carlo evaluation of the uniformly random policy (lecture 001 'Monte Carlo Sampling')
 family: tabular
 name: monte_carlo
 gamma: 1.0

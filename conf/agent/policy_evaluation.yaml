@@ -1,4 +1,4 @@
-# Iterative policy evaluation of the uniformly random policy (deck 000, 4x4 gridworld slide)
+# Iterative policy evaluation of the uniformly random policy (lecture 000, 4x4 gridworld slide)
 family: tabular
 name: policy_evaluation
 gamma: 1.0

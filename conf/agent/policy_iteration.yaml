@@ -1,4 +1,4 @@
-# Policy iteration (deck 000 'Policy Iteration (3)/(4)'; deck 002): evaluate, greedify, until stable
+# Policy iteration (lecture 000 'Policy Iteration (3)/(4)'; lecture 002): evaluate, greedify, until stable
 family: tabular
 name: policy_iteration
 gamma: 0.99

@@ -1,4 +1,4 @@
-# Q-learning (deck 000, 001, 002): Q(s,a) += alpha [r + gamma max_a' Q(s',a') - Q(s,a)]
+# Q-learning (lecture 000, 001, 002): Q(s,a) += alpha [r + gamma max_a' Q(s',a') - Q(s,a)]
 family: tabular
 name: q_learning
 gamma: 0.99

@@ -1,4 +1,4 @@
-# SARSA (deck 001): Q(s,a) += alpha [r + gamma Q(s',a') - Q(s,a)], a' the action taken next
+# SARSA (lecture 001): Q(s,a) += alpha [r + gamma Q(s',a') - Q(s,a)], a' the action taken next
 family: tabular
 name: sarsa
 gamma: 0.99

@@ -1,4 +1,4 @@
-# TD(0) evaluation of the uniformly random policy (deck 002): V(s) += alpha (r + gamma V(s') - V(s))
+# TD(0) evaluation of the uniformly random policy (lecture 002): V(s) += alpha (r + gamma V(s') - V(s))
 family: tabular
 name: td0
 gamma: 1.0

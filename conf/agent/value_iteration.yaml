@@ -1,4 +1,4 @@
-# Value iteration (deck 000 'Value Iteration'; deck 002): V(s) <- max_a sum_s' P [R + gamma V(s')]
+# Value iteration (lecture 000 'Value Iteration'; lecture 002): V(s) <- max_a sum_s' P [R + gamma V(s')]
 family: tabular
 name: value_iteration
 gamma: 0.99

@@ -1,4 +1,4 @@
-# Deck 000's path planning of a 2-joint arm: states = discretised (theta_1, theta_2), 8 moves,
+# Lecture 000's path planning of a 2-joint arm: states = discretised (theta_1, theta_2), 8 moves,
 # K-obstacles from two circles in the workspace; writes motion.png (the found sequence of motion).
 # Sparse world: python train.py agent=policy_iteration env=arm_2joint agent.exact=false agent.gamma=0.95
 family: tabular

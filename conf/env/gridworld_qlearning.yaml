@@ -1,4 +1,4 @@
-# Deck 000's m x n Q-learning gridworld: 100 on entering the goal G (top right), else 0; use gamma 0.9
+# Lecture 000's m x n Q-learning gridworld: 100 on entering the goal G (top right), else 0; use gamma 0.9
 family: tabular
 name: gridworld_qlearning
 rows: 4

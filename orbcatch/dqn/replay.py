@@ -1,4 +1,4 @@
-"""Replay memory H (seed 002, "DQN": sample minibatches of stored transitions).
+"""Replay memory H (lecture 002, "DQN": sample minibatches of stored transitions).
 
 A preallocated numpy ring buffer with one column per parallel env (``n_envs``), each with
 its own write pointer.  For frame-stacked pixels it stores **each frame once**

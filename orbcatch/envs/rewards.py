@@ -5,9 +5,9 @@ sweeps compare it, never the shaped return.  Each shaping term below is a number
 step, multiplied by its weight from config and added to the reward.  The *target* is the
 lowest orb in the air that has the good colour (none: the terms are 0).
 
-* ``distance`` -- reward distance reduction (seed 000, "Reward Distance Reduction"):
+* ``distance`` -- reward distance reduction (lecture 000, "Reward Distance Reduction"):
   ``+1`` if the basket got closer to the target, ``|x' - x_g| < |x - x_g|``, else 0.
-* ``backstep`` -- backstep punishment (seed 000, "Backstep Punishment"): ``-1`` when the
+* ``backstep`` -- backstep punishment (lecture 000, "Backstep Punishment"): ``-1`` when the
   agent reverses its last move (LEFT after RIGHT or RIGHT after LEFT), else 0.
 * ``potential`` -- potential-based shaping (Ng, Harada & Russell 1999):
   ``F = gamma * Phi(s') - Phi(s)`` with ``Phi(s) = -|x - x_g| / arena_width`` and

@@ -1,6 +1,6 @@
 """Neural Fitted Q Iteration (Riedmiller, ECML 2005): batch re-fits of Q with Rprop.
 
-Each iteration k (the fitted Q-iteration slide of seed 002):
+Each iteration k (the fitted Q-iteration slide of lecture 002):
 
 1. collect episode(s) with the current Q_k (epsilon-greedy) and add them to the pattern set D;
 2. build the targets with Q_k **held fixed** (reward formulation, eq. of the slide):

@@ -68,7 +68,7 @@ def policy_iteration(world: World, rng: np.random.Generator, *, gamma: float = 0
 def policy_evaluation(world: World, rng: np.random.Generator, *, gamma: float = 1.0, theta: float = 1e-6,
                       form: str = "readable", exact: bool = False, in_place: bool = True,
                       max_sweeps: int = 100_000) -> Solution:
-    """V of the uniformly random policy (deck 000's 4x4 slide); the arrows are greedy w.r.t. it."""
+    """V of the uniformly random policy (lecture 000's 4x4 slide); the arrows are greedy w.r.t. it."""
     pi = np.full((world.mdp.n_states, world.mdp.n_actions), 1.0 / world.mdp.n_actions)
     if exact:
         mdp = _dense(world, form)

@@ -1,4 +1,4 @@
-"""Path planning of a 2-joint arm with policy iteration (deck 000, 'Path Planning with Policy Iteration').
+"""Path planning of a 2-joint arm with policy iteration (lecture 000, 'Path Planning with Policy Iteration').
 
 * States: the discretised configuration space (theta_1, theta_2), every combination of joint angles
   one state; the goal configuration is terminal.

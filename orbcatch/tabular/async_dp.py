@@ -1,4 +1,4 @@
-"""Asynchronous DP (slide 'Asynchronous Dynamic Programming', deck 000).
+"""Asynchronous DP (slide 'Asynchronous Dynamic Programming', lecture 000).
 
 "Asynchronous DP does not perform complete iterations ... Pick a random state and apply the
 appropriate backup." Two ways to pick:

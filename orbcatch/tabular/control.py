@@ -1,7 +1,7 @@
 """Model-free control: SARSA (on-policy) and Q-learning (off-policy).
 
 Both learn Q(s, a) from ``(s, a, r, s')`` while acting with an explorer (epsilon-greedy or
-Boltzmann, ``exploration.py``); they differ only in the TD target (deck 001: "SARSA differs from
+Boltzmann, ``exploration.py``); they differ only in the TD target (lecture 001: "SARSA differs from
 Q-learning by taking V(s) = Q(s, pi(s))").
 """
 
@@ -18,9 +18,9 @@ from orbcatch.tabular.learning import LearningResult, first_reset, table_sizes
 
 def q_learning_update(Q: np.ndarray, s: int, a: int, r: float, s_next: int, terminated: bool,
                       gamma: float, alpha: float) -> float:
-    """Deck 002: ``Q(s, a) := (1 - alpha) Q(s, a) + alpha [r + gamma max_a' Q(s', a')]``.
+    """Lecture 002: ``Q(s, a) := (1 - alpha) Q(s, a) + alpha [r + gamma max_a' Q(s', a')]``.
 
-    With alpha = 1 this is deck 000's deterministic rule ``Q(s, a) <- r + gamma max_a' Q(s', a')``.
+    With alpha = 1 this is lecture 000's deterministic rule ``Q(s, a) <- r + gamma max_a' Q(s', a')``.
     No bootstrap from a terminal s'. Returns the TD error.
     """
     td_target = r + (0.0 if terminated else gamma * Q[s_next].max())
@@ -32,7 +32,7 @@ def q_learning_update(Q: np.ndarray, s: int, a: int, r: float, s_next: int, term
 def q_learning(env: gym.Env, *, episodes: int, gamma: float, alpha: LearningRate, explorer: Explorer,
                rng: np.random.Generator, Q: np.ndarray | None = None,
                stop_when: Callable[[np.ndarray], bool] | None = None) -> LearningResult:
-    """Deck 000 'Q-Learning Algorithm (3)': choose a, execute it, observe r and s', update, s <- s'.
+    """Lecture 000 'Q-Learning Algorithm (3)': choose a, execute it, observe r and s', update, s <- s'.
 
     ``stop_when(Q)``, checked after each episode, ends training early (e.g. once Q is optimal).
     """

@@ -1,4 +1,4 @@
-"""Dynamic programming, written to be read next to the slides (deck 000, after Sutton & Barto ch. 4).
+"""Dynamic programming, written to be read next to the slides (lecture 000, after Sutton & Barto ch. 4).
 
 Every function follows the slide's pseudocode line by line: explicit loops over states, actions and
 successors, in-place sweeps (the new V(s) is used at once by the states after it), and the

@@ -1,6 +1,6 @@
 """Choosing actions from a Q-table, and the learning-rate schedule.
 
-Deck 002: "Selection of the action can be done in an epsilon-greedy way"; deck 001: "Often
+Lecture 002: "Selection of the action can be done in an epsilon-greedy way"; lecture 001: "Often
 epsilon-greedy or Boltzmann"; "if alpha becomes smaller with the number of times a state is
 visited ... this method will converge".
 """
@@ -53,7 +53,7 @@ class LearningRate:
     """alpha constant, or decaying with the visits of the entry: ``alpha_n = alpha / n^omega``.
 
     ``omega`` in (0.5, 1] meets the Robbins-Monro conditions (sum alpha = inf, sum alpha^2 < inf)
-    behind deck 001's convergence remark; ``omega = 1`` with ``alpha = 1`` is the running mean.
+    behind lecture 001's convergence remark; ``omega = 1`` with ``alpha = 1`` is the running mean.
     """
 
     def __init__(self, alpha: float, schedule: str = "constant", omega: float = 1.0) -> None:

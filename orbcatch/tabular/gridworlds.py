@@ -1,8 +1,8 @@
 """The lectures' gridworlds as explicit MDPs, each with the layout used to print it.
 
-* :func:`gridworld_4x4` — deck 000 'Example: a small Gridworld' (Sutton & Barto Example 4.1).
-* :func:`gridworld_4x3` — deck 002's robot world (Russell & Norvig's 4x3 world, R(s) = -0.02).
-* :func:`q_learning_gridworld` — deck 000 'Example: GridWorld', r = 100 on entering the goal.
+* :func:`gridworld_4x4` — lecture 000 'Example: a small Gridworld' (Sutton & Barto Example 4.1).
+* :func:`gridworld_4x3` — lecture 002's robot world (Russell & Norvig's 4x3 world, R(s) = -0.02).
+* :func:`q_learning_gridworld` — lecture 000 'Example: GridWorld', r = 100 on entering the goal.
 * ``large.py`` builds the same kind of world with a million states and more.
 
 Actions are the slide's NORTH, EAST, SOUTH, WEST = 0, 1, 2, 3; row 0 is the top row.
@@ -84,7 +84,7 @@ def _deterministic_grid(rows: int, cols: int, terminals: list[int], reward) -> t
 
 
 def gridworld_4x4(gamma: float = 1.0, step_reward: float = -1.0) -> tuple[MDP, GridLayout]:
-    """Deck 000's small gridworld: states 1..14, one terminal state shown twice (two corners),
+    """Lecture 000's small gridworld: states 1..14, one terminal state shown twice (two corners),
     r = -1 on all transitions, moves off the grid leave the state unchanged, undiscounted.
 
     The two terminal corners are states 0 and 15 here (both absorbing, value 0).
@@ -97,7 +97,7 @@ def gridworld_4x4(gamma: float = 1.0, step_reward: float = -1.0) -> tuple[MDP, G
 
 
 def gridworld_4x3(slip: float = 0.2, step_reward: float = -0.02, gamma: float = 0.99) -> tuple[MDP, GridLayout]:
-    """Deck 002's 4x3 world: a wall at the centre-left, exits +1 (top right) and -1 below it,
+    """Lecture 002's 4x3 world: a wall at the centre-left, exits +1 (top right) and -1 below it,
     R(s) = ``step_reward`` elsewhere, START bottom left; a move slips sideways with total
     probability ``slip``. Bellman equation of the slide: ``V(s) = R(s) + gamma max_a sum P_sa(s') V(s')``.
 
@@ -137,7 +137,7 @@ def gridworld_4x3(slip: float = 0.2, step_reward: float = -0.02, gamma: float = 
 
 def q_learning_gridworld(rows: int = 4, cols: int = 4, gamma: float = 0.9, goal_reward: float = 100.0,
                          start: str = "random") -> tuple[MDP, GridLayout]:
-    """Deck 000's deterministic m x n gridworld for Q-learning: ``r(s, a) = 100`` if
+    """Lecture 000's deterministic m x n gridworld for Q-learning: ``r(s, a) = 100`` if
     ``delta(s, a)`` is the goal state G (top right), else 0; G ends the episode.
 
     State ids are row-major from the top; the slide's names S_1 (bottom left) .. S_15 and G are in

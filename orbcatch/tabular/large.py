@@ -1,12 +1,12 @@
 """A generator of large gridworlds, built straight into successor lists (no dense P).
 
-Deck 000, 'Efficiency of DP': "In practice, the classical DP can be applied to problems with a
+Lecture 000, 'Efficiency of DP': "In practice, the classical DP can be applied to problems with a
 few million states." ``benchmarks/tabular_scale.py`` uses this world to find where our vectorised
 value iteration stops being practical.
 
-The world is deck 000's Q-learning gridworld made big: ``rows x cols`` cells, the goal G in the top
+The world is lecture 000's Q-learning gridworld made big: ``rows x cols`` cells, the goal G in the top
 right (entering it pays ``goal_reward`` and ends the episode), ``step_reward`` on every other move,
-optional random obstacle cells, and deck 002's slip (total probability ``slip`` of moving to
+optional random obstacle cells, and lecture 002's slip (total probability ``slip`` of moving to
 either side instead). Memory: ``A * K`` successor indices (int32) plus as many rewards (float32)
 per state, K = 1 without slip and 3 with it.
 """

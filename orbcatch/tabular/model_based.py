@@ -1,4 +1,4 @@
-"""Certainty-equivalence learning: estimate the model from counts, then plan on it (deck 002).
+"""Certainty-equivalence learning: estimate the model from counts, then plan on it (lecture 002).
 
 "One solution is to estimate P_sa(s') based on interactions within the environment":
 ``P_sa(s') = #(a taken in s and got to s') / #(a taken in s)``; rewards are the mean observed

@@ -14,7 +14,7 @@ from orbcatch.tabular.learning import LearningResult, first_reset, sample_action
 
 def first_visit_monte_carlo(env: gym.Env, policy: np.ndarray, *, episodes: int, gamma: float,
                             rng: np.random.Generator) -> LearningResult:
-    """Deck 001 'Monte Carlo Sampling': V(s) is the mean of the rewards-to-go z from the first visit
+    """Lecture 001 'Monte Carlo Sampling': V(s) is the mean of the rewards-to-go z from the first visit
     of s in each epoch, kept incrementally: ``V(s) <- k/(k+1) V(s) + z_{k+1}/(k+1)``.
     """
     S, _ = table_sizes(env)
@@ -45,7 +45,7 @@ def first_visit_monte_carlo(env: gym.Env, policy: np.ndarray, *, episodes: int, 
 
 def td0(env: gym.Env, policy: np.ndarray, *, episodes: int, gamma: float, alpha: LearningRate,
         rng: np.random.Generator) -> LearningResult:
-    """Deck 002 'TD(0)': ``V(s) <- V(s) + alpha (r + gamma V(s') - V(s))``; deck 001: when s' is
+    """Lecture 002 'TD(0)': ``V(s) <- V(s) + alpha (r + gamma V(s') - V(s))``; lecture 001: when s' is
     terminal the target is r alone. A truncated episode still bootstraps from V(s').
     """
     S, _ = table_sizes(env)
@@ -66,7 +66,7 @@ def td0(env: gym.Env, policy: np.ndarray, *, episodes: int, gamma: float, alpha:
 
 def td_lambda(env: gym.Env, policy: np.ndarray, *, episodes: int, gamma: float, alpha: LearningRate,
               lambda_: float, trace: str = "accumulating", rng: np.random.Generator) -> LearningResult:
-    """TD(lambda), backward view with eligibility traces (Sutton & Barto 12.2; deck 000's grasping
+    """TD(lambda), backward view with eligibility traces (Sutton & Barto 12.2; lecture 000's grasping
     learner). Per step: ``delta = r + gamma V(s') - V(s)``; ``e(s) <- e(s) + 1`` (accumulating) or
     ``e(s) <- 1`` (replacing); ``V <- V + alpha delta e``; ``e <- gamma lambda e``.
     lambda = 0 is TD(0); lambda = 1 (accumulating, offline) is every-visit Monte Carlo.

@@ -1,4 +1,4 @@
-"""Q-learning with experience replay run backwards over the stored learning paths (deck 000).
+"""Q-learning with experience replay run backwards over the stored learning paths (lecture 000).
 
 An experience is ``e = (s, s', a, r)``; a learning path is the series ``e_1 .. e_L`` of one
 episode. After each episode, the ER algorithm of the slide replays the stored paths, each from its

@@ -1,4 +1,4 @@
-"""Deck 000's two reward functions for faster learning: backstep punishment and reward distance reduction.
+"""Lecture 000's two reward functions for faster learning: backstep punishment and reward distance reduction.
 
 * Backstep punishment: "in case the agent chooses a backstep, the agent may carry out this step
   but an artificial, negative reinforcement-signal is generated":

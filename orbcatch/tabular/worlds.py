@@ -122,7 +122,7 @@ def build_explicit(gamma: float, P: Any, R: Any, terminal: Any = None, start: An
 
 def build_arm_2joint(gamma: float, n: int = 36, start: Any = (1, 18), goal: Any = (34, 18),
                      max_steps: int = 1000) -> World:
-    """Deck 000's 2-joint arm in its discretised configuration space; writes ``motion.png``."""
+    """Lecture 000's 2-joint arm in its discretised configuration space; writes ``motion.png``."""
     arm = Arm(n=n)
     mdp, layout = arm_mdp(arm, tuple(start), tuple(goal), gamma)
 
