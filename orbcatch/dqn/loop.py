@@ -25,7 +25,7 @@ from orbcatch.plugins.exploration import build_exploration
 
 def train_dqn(ctx: RunContext) -> dict[str, Any]:
     cfg = ctx.cfg
-    # plain attributes: a DictConfig lookup costs ~20 us, a third of a CartPole env step
+    # plain attributes: DictConfig lookups are slow in a loop that runs every env step
     a, n_envs, total_steps = SimpleNamespace(**OmegaConf.to_container(cfg.agent, resolve=True)), cfg.num_envs, cfg.total_steps
     envs, env_version = vector_env(ctx.env_factory, n_envs), ctx.env_version
     obs_space, n_actions = envs.single_observation_space, int(envs.single_action_space.n)

@@ -17,6 +17,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
+import cv2
 import gymnasium as gym
 import numpy as np
 from gymnasium.wrappers import (
@@ -96,8 +97,6 @@ class FastGrayscaleObservation(GrayscaleObservation):
     """
 
     def __init__(self, env: gym.Env) -> None:
-        import cv2
-
         super().__init__(env, keep_dim=False)
         self.func = lambda obs: cv2.cvtColor(obs, cv2.COLOR_RGB2GRAY)
 
