@@ -154,7 +154,7 @@ class DQNAgent:
         """theta^- <- tau theta + (1 - tau) theta^-  (tau = 1: the hard copy of the slide)."""
         tau = self.tau if tau is None else tau
         for target, online in zip([*self.target_network.parameters(), *self.target_network.buffers()],
-                                  [*self.q_network.parameters(), *self.q_network.buffers()]):
+                                  [*self.q_network.parameters(), *self.q_network.buffers()], strict=True):
             if tau >= 1.0 or not target.is_floating_point():
                 target.copy_(online)
             else:

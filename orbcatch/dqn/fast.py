@@ -122,18 +122,6 @@ class FastDQNAgent(DQNAgent):
         self.updates += 1
         return loss, q.detach(), grad_norm
 
-    @torch.no_grad()
-    def sync_target(self, tau: float | None = None) -> None:
-        if not hasattr(self, "_sync_pairs"):  # tensor by tensor: load_state_dict costs ~10x more
-            self._sync_pairs = list(zip([*self.target_network.parameters(), *self.target_network.buffers()],
-                                        [*self.q_network.parameters(), *self.q_network.buffers()]))
-        tau = self.tau if tau is None else tau
-        for target, online in self._sync_pairs:
-            if tau >= 1.0 or not target.is_floating_point():
-                target.copy_(online)
-            else:
-                target.lerp_(online, tau)
-
 
 def select_impl(requested: str, agent_class: type[DQNAgent], q_network: nn.Module) -> type[DQNAgent]:
     """The class to build: ``agent.impl`` = textbook | fast | auto (fast where it is the same
