@@ -8,7 +8,7 @@ import math
 import pytest
 
 from benchmarks import agents as bench
-from orbcatch import report
+from orbcatch.tools import report
 
 
 def test_aggregation_of_a_synthetic_csv_gives_median_and_spread_over_seeds(tmp_path):

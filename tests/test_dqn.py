@@ -1,13 +1,18 @@
-"""DQN: TD targets against hand computations, masks, target sync, epsilon schedule."""
+"""DQN: TD targets against hand computations, masks, target sync, epsilon schedule; each agent
+check on the textbook DQNAgent and on its speed path FastDQNAgent alike."""
 
 import numpy as np
 import pytest
 import torch
 
 from orbcatch.dqn.agent import DQNAgent, td_target
-from orbcatch.dqn.loop import linear_schedule
+from orbcatch.dqn.fast import FastDQNAgent
 from orbcatch.dqn.networks import mlp, nature_cnn, small_cnn
 from orbcatch.dqn.replay import ReplayBatch
+from orbcatch.errors import ConfigError
+from orbcatch.plugins import linear_schedule
+
+AGENTS = pytest.mark.parametrize("agent_class", [DQNAgent, FastDQNAgent], ids=["textbook", "fast"])
 
 
 def test_td_target_plain_dqn():
@@ -53,9 +58,10 @@ def _flat(net):
     return torch.cat([p.detach().flatten() for p in net.parameters()])
 
 
-def test_target_network_fixed_between_syncs_and_equal_after():
+@AGENTS
+def test_target_network_fixed_between_syncs_and_equal_after(agent_class):
     torch.manual_seed(0)
-    agent = DQNAgent(mlp((4,), 2), 2, lr=1e-2)
+    agent = agent_class(mlp((4,), 2), 2, lr=1e-2)
     assert agent.target_lag() == 0.0
     before = _flat(agent.target_network).clone()
     for _ in range(3):
@@ -66,25 +72,28 @@ def test_target_network_fixed_between_syncs_and_equal_after():
     assert agent.target_lag() == 0.0
 
 
-def test_polyak_sync_moves_tau_of_the_way():
+@AGENTS
+def test_polyak_sync_moves_tau_of_the_way(agent_class):
     torch.manual_seed(0)
-    agent = DQNAgent(mlp((4,), 2), 2, lr=1e-2, tau=0.25)
+    agent = agent_class(mlp((4,), 2), 2, lr=1e-2, tau=0.25)
     agent.update(_batch())
     online, target = _flat(agent.q_network), _flat(agent.target_network)
     agent.sync_target()
     torch.testing.assert_close(_flat(agent.target_network), target + 0.25 * (online - target))
 
 
-def test_update_reduces_the_loss_on_a_fixed_batch():
+@AGENTS
+def test_update_reduces_the_loss_on_a_fixed_batch(agent_class):
     torch.manual_seed(0)
-    agent = DQNAgent(mlp((4,), 2), 2, lr=1e-2, loss="mse")
+    agent = agent_class(mlp((4,), 2), 2, lr=1e-2, loss="mse")
     batch = _batch(32)
     losses = [float(agent.update(batch)["td_loss"]) for _ in range(200)]
     assert losses[-1] < 0.1 * losses[0]
 
 
-def test_greedy_and_random_actions():
-    agent = DQNAgent(mlp((4,), 3), 3, seed=0)
+@AGENTS
+def test_greedy_and_random_actions(agent_class):
+    agent = agent_class(mlp((4,), 3), 3, seed=0)
     obs = np.random.default_rng(0).normal(size=(64, 4)).astype(np.float32)
     np.testing.assert_array_equal(agent.act(obs, 0.0), agent.q_values(obs).argmax(1))
     random_actions = agent.act(obs, 1.0)
@@ -101,6 +110,9 @@ def test_networks_map_uint8_batches_to_q_values(factory, shape, dueling):
     assert net(x).shape == (5, 3)
 
 
-def test_bad_agent_options_are_refused():
-    with pytest.raises(ValueError, match="unknown agent.loss 'l1'; allowed: \\['huber', 'mse'\\]"):
-        DQNAgent(mlp((4,), 2), 2, loss="l1")
+@AGENTS
+def test_bad_agent_options_are_refused(agent_class):
+    with pytest.raises(ConfigError, match="unknown agent.loss 'l1'; allowed: \\['huber', 'mse'\\]"):
+        agent_class(mlp((4,), 2), 2, loss="l1")
+    with pytest.raises(ConfigError, match="unknown agent.optimizer 'sgd'; allowed: \\['adam', 'rmsprop'\\]"):
+        agent_class(mlp((4,), 2), 2, optimizer="sgd")

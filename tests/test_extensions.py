@@ -11,18 +11,17 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 from examples.student.exploration import Boltzmann
 from examples.student.reward import closer_to_the_orb, target_orb_x
-from orbcatch.experiment.checkpoint import load_checkpoint
-from orbcatch.plugins.contract import LinearEpsilonGreedy, PluginError
-from orbcatch.training import train
 from orbcatch.envs.preprocessing import make_env
-from tests.test_train import compose_cfg
+from orbcatch.experiment.checkpoint import load_checkpoint
+from orbcatch.plugins import LinearEpsilonGreedy, PluginError
+from orbcatch.training import train
 
 BUDGET = ["total_steps=300", "agent.learning_starts=100", "agent.buffer_size=500", "eval.every_steps=0",
           "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0", "progress=false", "torch_threads=1",
           "env.max_episode_steps=100"]
 STATE_LEVEL1 = ["env=level1", "env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "reward=sparse"]
 PIXELS_42 = ["env=level1", "env.kwargs.obs_size=[42,42]", "preprocess=gray64_stack4", "preprocess.resize=null"]
-CARTPOLE = ["env=cartpole", "agent.train_freq=4", "agent.gradient_steps=1", *BUDGET]
+CARTPOLE = ["experiment=cartpole_dqn", "agent.train_freq=4", "agent.gradient_steps=1", *BUDGET]
 
 
 def scalars(run_dir, tag: str) -> list[tuple[int, float]]:
@@ -46,7 +45,7 @@ def test_the_reward_function_gets_the_transition_and_its_value_is_the_reward():
     assert seen >= 20  # the orb is in the air on most steps, so the bonus is really paid
 
 
-def test_a_students_reward_is_what_the_agent_learns_from(tmp_path):
+def test_a_students_reward_is_what_the_agent_learns_from(tmp_path, compose_cfg):
     train(compose_cfg(STATE_LEVEL1 + BUDGET + ["reward.fn._target_=examples.student.reward.closer_to_the_orb"],
                       tmp_path))
     returns = dict(scalars(tmp_path, "charts/episodic_return"))
@@ -57,7 +56,7 @@ def test_a_students_reward_is_what_the_agent_learns_from(tmp_path):
 
 
 # --- 2. preprocessing wrapper -------------------------------------------------------------
-def test_a_students_wrapper_changes_what_the_network_sees(tmp_path):
+def test_a_students_wrapper_changes_what_the_network_sees(tmp_path, compose_cfg):
     overrides = PIXELS_42 + BUDGET + ["agent.train_freq=1", "agent.batch_size=16",
                                       "preprocess.wrappers.student._target_=examples.student.wrapper.MotionChannel"]
     train(compose_cfg(overrides, tmp_path))
@@ -76,7 +75,7 @@ def test_a_students_wrapper_changes_what_the_network_sees(tmp_path):
 
 
 # --- 3. Q-network -------------------------------------------------------------------------
-def test_a_students_network_is_the_one_trained(tmp_path):
+def test_a_students_network_is_the_one_trained(tmp_path, compose_cfg):
     train(compose_cfg(CARTPOLE + ["model._target_=examples.student.network.TinyQNetwork"], tmp_path))
     weights = load_checkpoint(tmp_path)["agent"]["q_network"]
     assert sorted(weights) == ["q.0.bias", "q.0.weight", "q.2.bias", "q.2.weight"]
@@ -84,7 +83,7 @@ def test_a_students_network_is_the_one_trained(tmp_path):
 
 
 # --- 4. exploration policy ---------------------------------------------------------------
-def test_the_default_epsilon_greedy_as_a_plugin_reproduces_the_builtin_run(tmp_path):
+def test_the_default_epsilon_greedy_as_a_plugin_reproduces_the_builtin_run(tmp_path, compose_cfg):
     train(compose_cfg(CARTPOLE, tmp_path / "builtin"))
     train(compose_cfg(CARTPOLE + ["exploration=linear_epsilon_greedy"], tmp_path / "plugin"))
     a, b = (load_checkpoint(tmp_path / name)["agent"] for name in ("builtin", "plugin"))
@@ -95,7 +94,7 @@ def test_the_default_epsilon_greedy_as_a_plugin_reproduces_the_builtin_run(tmp_p
             == json.loads((tmp_path / "plugin" / "eval.json").read_text())["scores"])
 
 
-def test_a_students_boltzmann_policy_drives_the_actions(tmp_path):
+def test_a_students_boltzmann_policy_drives_the_actions(tmp_path, compose_cfg):
     hot = ["exploration=boltzmann", "exploration.temperature=1000", "exploration.final_temperature=1000"]
     train(compose_cfg(CARTPOLE + hot, tmp_path))
     epsilons = [v for _, v in scalars(tmp_path, "charts/epsilon")]
@@ -112,7 +111,7 @@ def test_boltzmann_and_epsilon_greedy_sample_the_right_frequencies():
     assert greedy.epsilon == pytest.approx(0.2) and actions.mean() == pytest.approx(0.9, abs=0.01)
 
 
-# --- broken plug-ins: refused with one line before training -------------------------------
+# --- broken plug-ins: refused with one line before training (orbcatch.plugins.PluginError) ---
 BROKEN = "tests.plugins.student_broken"
 
 
@@ -132,9 +131,9 @@ BROKEN = "tests.plugins.student_broken"
     ([f"exploration._target_={BROKEN}.one_action_too_many"], r"returned actions \[3\]; allowed: 0..2"),
     ([f"exploration._target_={BROKEN}.scalar_action"], r"returned shape \(\) for 1 env\(s\)"),
 ])
-def test_a_broken_plugin_is_refused_before_training(tmp_path, overrides, match):
+def test_a_broken_plugin_is_refused_before_training(tmp_path, overrides, match, compose_cfg):
     base = ["env=level1", "env.kwargs.obs_size=[42,42]", "preprocess=none", *BUDGET]
-    with pytest.raises((PluginError, TypeError), match=match) as err:
+    with pytest.raises(PluginError, match=match) as err:
         train(compose_cfg(base + overrides, tmp_path))
     assert "\n" not in str(err.value)
     assert not (tmp_path / "checkpoints").exists() and not (tmp_path / "eval.json").exists()

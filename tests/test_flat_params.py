@@ -1,14 +1,17 @@
-"""The flat parameter vector of our DQN: the same numbers as the per-tensor library path."""
+"""The flat parameter vector of the DQN speed path (orbcatch/dqn/flat_params.py, dqn/fast.py):
+the same numbers as the textbook agent's per-tensor update."""
 
 import copy
 
+import numpy as np
 import torch
-from torch import nn
 from torch.nn import functional as F
 
 from orbcatch.dqn.agent import DQNAgent
+from orbcatch.dqn.fast import FastDQNAgent
 from orbcatch.dqn.flat_params import ALIGN, flatten_parameters
 from orbcatch.dqn.networks import mlp, small_cnn
+from orbcatch.dqn.replay import ReplayBatch
 
 
 def _data(seed=0):
@@ -51,37 +54,48 @@ def test_a_channels_last_conv_keeps_its_layout_and_values():
     torch.testing.assert_close(net(obs), reference(obs), rtol=0, atol=0)
 
 
-def test_our_update_equals_torch_adam_and_clip_grad_norm_per_tensor():
-    """50 steps of DQNAgent (flat theta, fused Adam, clipping in Python) against the textbook
-    per-tensor loop: zero_grad, backward, clip_grad_norm_, torch.optim.Adam."""
+def _batch(step: int) -> ReplayBatch:
+    """A replay sample of 64 CartPole-like transitions; rewards large enough that the clipping runs."""
+    rng = np.random.default_rng(step)
+    n = 64
+    return ReplayBatch(rng.normal(size=(n, 4)).astype(np.float32), rng.integers(0, 2, n),
+                       rng.normal(size=n).astype(np.float32), rng.normal(size=(n, 4)).astype(np.float32),
+                       (rng.random(n) < 0.1).astype(np.float32), np.full(n, 0.99, np.float32),
+                       np.ones(n, np.float32), np.arange(n))
+
+
+def test_the_fast_update_equals_the_textbook_agent_with_torch_adam_and_clip_grad_norm():
+    """50 updates of FastDQNAgent (flat theta, fused Adam, clipping in Python) against the textbook
+    DQNAgent (zero_grad, backward, clip_grad_norm_ per tensor, torch.optim.Adam): the same norms,
+    the same parameters, the same target network after a sync."""
     torch.manual_seed(0)
     net = mlp((4,), 2, (16, 16))
     reference = copy.deepcopy(net)
-    agent = DQNAgent(net, 2, lr=1e-2, max_grad_norm=0.05, adam_eps=1e-8)
-    optimizer = torch.optim.Adam(reference.parameters(), lr=1e-2, eps=1e-8)
+    fast = FastDQNAgent(net, 2, lr=1e-2, max_grad_norm=0.05, adam_eps=1e-8)
+    textbook = DQNAgent(reference, 2, lr=1e-2, max_grad_norm=0.05, adam_eps=1e-8)
+    assert isinstance(textbook.optimizer, torch.optim.Adam) and not isinstance(textbook, FastDQNAgent)
     clipped = 0
     for step in range(50):
-        s, a, y = _data(step)
-        _, _, norm = agent._gradient_step(s, a, y, None)
-        loss = F.smooth_l1_loss(reference(s).gather(1, a).squeeze(1), y)
-        optimizer.zero_grad()
-        loss.backward()
-        reference_norm = nn.utils.clip_grad_norm_(reference.parameters(), 0.05)
-        optimizer.step()
-        assert abs(norm - float(reference_norm)) < 1e-4 * max(1.0, norm)
+        ours, theirs = fast.update(_batch(step)), textbook.update(_batch(step))
+        norm = ours["grad_norm"]
+        assert abs(norm - theirs["grad_norm"]) < 1e-4 * max(1.0, norm)
+        torch.testing.assert_close(ours["td_loss"], theirs["td_loss"], rtol=1e-4, atol=1e-6)
         clipped += norm > 0.05
     assert clipped > 10  # the clipping branch ran
+    assert fast.updates == textbook.updates == 50
     for ours, theirs in zip(net.parameters(), reference.parameters()):
+        torch.testing.assert_close(ours, theirs, rtol=1e-4, atol=1e-5)
+    fast.sync_target(), textbook.sync_target()
+    for ours, theirs in zip(fast.target_network.parameters(), textbook.target_network.parameters()):
         torch.testing.assert_close(ours, theirs, rtol=1e-4, atol=1e-5)
 
 
 def test_checkpoint_round_trip_keeps_theta_shared():
     torch.manual_seed(0)
-    agent = DQNAgent(mlp((4,), 2, (8, 8)), 2, lr=1e-2)
+    agent = FastDQNAgent(mlp((4,), 2, (8, 8)), 2, lr=1e-2)
     state = copy.deepcopy(agent.state_dict())
-    other = DQNAgent(mlp((4,), 2, (8, 8)), 2, lr=1e-2)
+    other = FastDQNAgent(mlp((4,), 2, (8, 8)), 2, lr=1e-2)
     other.load_state_dict(state)
-    s, a, y = _data()
-    other._gradient_step(s, a, y, None)  # trains theta, hence the layers
+    other.update(_batch(0))  # trains theta, hence the layers
     assert not torch.equal(other.q_network.hidden[0].weight, state["q_network"]["hidden.0.weight"])
     assert other.q_network.hidden[0].weight.data_ptr() == other.theta.data_ptr()

@@ -8,13 +8,12 @@ import numpy as np
 import pytest
 import torch
 
-from orbcatch.fitted_q.trees import TreeFQIAgent
-from orbcatch.fitted_q.pattern_set import PatternSet
+from orbcatch.errors import ConfigError
 from orbcatch.experiment.checkpoint import load_checkpoint
-from orbcatch.config.checks import ConfigError
-from orbcatch.tools.evaluate import policy_from_checkpoint
+from orbcatch.fitted_q.pattern_set import PatternSet
+from orbcatch.fitted_q.trees import TreeFQIAgent
+from orbcatch.registry import load_agent
 from orbcatch.training import train
-from tests.test_train import compose_cfg
 
 TINY = ["agent=fqi_trees", "env=cartpole", "total_steps=300", "eval.every_steps=150", "eval.episodes=2",
         "agent.trees.n_trees=5", "checkpoint.every_steps=0", "progress=false", "eval.video=false", "torch_threads=1"]
@@ -68,15 +67,16 @@ def test_state_dict_round_trip_keeps_the_ensembles():
     assert np.array_equal(other.q_values(x), agent.q_values(x)) and other.iterations == 1
 
 
-def test_tiny_run_writes_the_standard_run_directory(tmp_path):
+def test_tiny_run_writes_the_standard_run_directory(tmp_path, compose_cfg):
     score = train(compose_cfg(TINY, tmp_path))
     result = json.loads((tmp_path / "eval.json").read_text())
     assert score == result["return_mean"] and result["env_steps"] == 300
     sizes = [f["patterns"] for f in result["fit_log"]]
     assert sizes == sorted(sizes) and sizes[-1] == 300 and result["iterations"] == len(sizes) >= 5
     assert list((tmp_path / "tb").glob("events.*"))
-    act, _ = policy_from_checkpoint(load_checkpoint(tmp_path), torch.device("cpu"))
-    assert act(np.zeros((3, 4), np.float32), 0.0).shape == (3,)
+    agent, cfg = load_agent(load_checkpoint(tmp_path), torch.device("cpu"))
+    assert isinstance(agent, TreeFQIAgent) and cfg.agent.name == "fqi_trees" and agent.iterations == len(sizes)
+    assert agent.act(np.zeros((3, 4), np.float32), 0.0).shape == (3,)
 
 
 @pytest.mark.parametrize("override, match", [
@@ -85,7 +85,7 @@ def test_tiny_run_writes_the_standard_run_directory(tmp_path):
     ("agent.trees.max_features=1.5", r"agent.trees.max_features = 1.5 is out of range; allowed: in \(0, 1\]"),
     ("agent.regressor=forest", r"agent.regressor = 'forest' is unknown; allowed: \['network', 'extra_trees'\]"),
 ])
-def test_bad_settings_stop_with_one_line_before_training(tmp_path, override, match):
+def test_bad_settings_stop_with_one_line_before_training(tmp_path, override, match, compose_cfg):
     overrides = [o for o in TINY if not (override.startswith("env=") and o == "env=cartpole")] + [override]
     with pytest.raises(ConfigError, match=match):
         train(compose_cfg(overrides, tmp_path))

@@ -11,12 +11,13 @@ import numpy as np
 import pytest
 import torch
 
-from orbcatch import builders, debug_tools, play_vs_agent, sanity
+from orbcatch.config.build import env_factory
 from orbcatch.experiment.checkpoint import load_checkpoint
-from orbcatch.tools.evaluate import evaluate_checkpoint, policy_from_checkpoint
 from orbcatch.experiment.evaluation import evaluate
+from orbcatch.registry import load_agent
+from orbcatch.tools import debug, play_vs_agent, sanity
+from orbcatch.tools.evaluate import evaluate_checkpoint
 from orbcatch.training import train
-from tests.test_train import compose_cfg
 
 ROOT = Path(__file__).resolve().parents[1]
 GUIDE = ROOT / "docs" / "assignment.md"
@@ -49,7 +50,7 @@ def ids(commands) -> list[str]:
 
 
 @pytest.fixture(scope="module")
-def trained_run(tmp_path_factory) -> Path:
+def trained_run(tmp_path_factory, compose_cfg) -> Path:
     """A tiny level-1 run standing for the guide's `outputs/<run dir>`."""
     run_dir = tmp_path_factory.mktemp("run")
     train(compose_cfg(["env=level1", *SMALL_FRAMES, *TINY, "eval.every_steps=60"], run_dir))
@@ -74,7 +75,7 @@ TRAIN = [(a, f) for a, f in COMMANDS if a[1:2] == ["train.py"]]
 
 
 @pytest.mark.parametrize("argv, fails", TRAIN, ids=ids(TRAIN))
-def test_every_train_command_of_the_guide_runs(tmp_path, argv, fails):
+def test_every_train_command_of_the_guide_runs(tmp_path, argv, fails, compose_cfg):
     overrides = argv[2:]
     if "-m" in overrides:  # a sweep: every combination composes (training them is the sweep tests' job)
         overrides.remove("-m")
@@ -82,7 +83,7 @@ def test_every_train_command_of_the_guide_runs(tmp_path, argv, fails):
         for combo in itertools.product(*axes):
             assert compose_cfg(list(combo)).agent.family == "online"
         return
-    orbcatch = not any(o == "env=cartpole" for o in overrides)
+    orbcatch = compose_cfg(overrides).env.get("family") == "orbcatch"  # not CartPole (env= or experiment=)
     cfg = compose_cfg(overrides + TINY + (SMALL_FRAMES if orbcatch else []), tmp_path)
     assert np.isfinite(train(cfg))
     assert (tmp_path / "eval.json").is_file()
@@ -102,17 +103,14 @@ def test_every_sanity_command_of_the_guide_passes_or_fails_as_it_says(capsys, ar
         assert status == 0, out
 
 
-def test_the_guide_commands_on_a_trained_run(tmp_path, trained_run, capsys, monkeypatch):
+def test_the_guide_commands_on_a_trained_run(tmp_path, trained_run, capsys, monkeypatch, compose_cfg):
     monkeypatch.chdir(tmp_path)
     tools = [with_run(a, trained_run, tmp_path) for a, _ in COMMANDS if a[1:3] == ["-m", "orbcatch.tools.debug"]]
     for argv in tools:
-        assert debug_tools.main(argv[3:]) == 0
+        assert debug.main(argv[3:]) == 0
     assert (tmp_path / "stack64.png").stat().st_size > 500 and (tmp_path / "q_values.gif").stat().st_size > 5000
-    from hydra import compose, initialize_config_dir
-
     (evaluate_argv,) = [with_run(a, trained_run, tmp_path) for a, _ in COMMANDS if a[1:2] == ["evaluate.py"]]
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        cfg = compose("evaluate", overrides=evaluate_argv[2:] + ["episodes=2", "video=false"])
+    cfg = compose_cfg(evaluate_argv[2:] + ["episodes=2", "video=false"], name="evaluate")
     assert evaluate_checkpoint(cfg)["episodes"] == 2
     (play_argv,) = [with_run(a, trained_run, tmp_path) for a, _ in COMMANDS if "orbcatch.tools.play_vs_agent" in a]
     play_vs_agent.main(play_argv[3:] + ["--player", "left", "--episodes", "2"])
@@ -122,9 +120,9 @@ def test_the_guide_commands_on_a_trained_run(tmp_path, trained_run, capsys, monk
 def test_play_vs_agent_scores_both_on_the_same_seeds(trained_run):
     rows = play_vs_agent.play_vs_agent(str(trained_run), episodes=2, player="left", report=lambda line: None)
     state = load_checkpoint(trained_run, name="best.pt")
-    act, cfg = policy_from_checkpoint(state, torch.device("cpu"))
-    factory, seed = builders.env_factory(cfg), cfg.eval.seed
-    agent = evaluate(lambda obs: act(obs, 0.0), factory, 2, seed)["scores"]
+    agent, cfg = load_agent(state, torch.device("cpu"))
+    factory, seed = env_factory(cfg), cfg.eval.seed
+    scores = evaluate(lambda obs: agent.act(obs, 0.0), factory, 2, seed)["scores"]
     left = evaluate(lambda obs: np.ones(len(obs), int), factory, 2, seed)["scores"]  # sanity's always_left
     assert [r["seed"] for r in rows] == [seed, seed + 1]
-    assert [r["agent"] for r in rows] == agent and [r["you"] for r in rows] == left
+    assert [r["agent"] for r in rows] == scores and [r["you"] for r in rows] == left

@@ -9,12 +9,12 @@ import pytest
 import torch
 from torch import nn
 
-from orbcatch.fitted_q.nfq import NFQAgent, nfq_targets, rprop_fit
-from orbcatch.fitted_q.pattern_set import PatternSet
 from orbcatch.experiment.checkpoint import load_checkpoint
-from orbcatch.tools.evaluate import policy_from_checkpoint
+from orbcatch.fitted_q.nfq import NFQAgent, rprop_fit
+from orbcatch.fitted_q.pattern_set import PatternSet
+from orbcatch.fitted_q.targets import nfq_targets
+from orbcatch.registry import load_agent
 from orbcatch.training import train
-from tests.test_train import compose_cfg
 
 TINY_NFQ = ["agent=nfq", "env=cartpole", "total_steps=300", "eval.every_steps=150", "eval.episodes=2",
             "agent.epochs=10", "agent.hidden_sizes=[16]", "checkpoint.every_steps=0", "progress=false",
@@ -81,7 +81,7 @@ def test_cost_formulation_acts_greedily_on_the_smallest_cost():
     assert NFQAgent(net, 3).act(np.zeros((2, 1), np.float32), 0.0).tolist() == [2, 2]
 
 
-def test_tiny_nfq_run_writes_the_standard_run_directory(tmp_path):
+def test_tiny_nfq_run_writes_the_standard_run_directory(tmp_path, compose_cfg):
     score = train(compose_cfg(TINY_NFQ + ["agent.hint_to_goal.patterns=5", "agent.hint_to_goal.low=[0,0,0,0]",
                                           "agent.hint_to_goal.high=[0,0,0,0]"], tmp_path))
     result = json.loads((tmp_path / "eval.json").read_text())
@@ -90,13 +90,14 @@ def test_tiny_nfq_run_writes_the_standard_run_directory(tmp_path):
     assert sizes == sorted(sizes) and sizes[-1] == 300 + 5 * 2  # all of D plus 5 hints x 2 actions
     assert result["iterations"] == len(sizes) and result["updates"] == 10 * len(sizes)
     assert (tmp_path / "checkpoints" / "best.pt").is_file() and list((tmp_path / "tb").glob("events.*"))
-    act, _ = policy_from_checkpoint(load_checkpoint(tmp_path), torch.device("cpu"))
-    assert act(np.zeros((3, 4), np.float32), 0.0).shape == (3,)
+    agent, cfg = load_agent(load_checkpoint(tmp_path), torch.device("cpu"))
+    assert isinstance(agent, NFQAgent) and cfg.agent.name == "nfq"
+    assert agent.act(np.zeros((3, 4), np.float32), 0.0).shape == (3,)
 
 
 @pytest.mark.slow
-def test_nfq_balances_cartpole_within_15k_steps(tmp_path):
-    train(compose_cfg(["agent=nfq", "env=cartpole", "total_steps=15000", "eval.every_steps=1000",
-                       "agent.hidden_sizes=[64,64]", "progress=false", "eval.video=false", "torch_threads=1"], tmp_path))
+def test_nfq_balances_cartpole_within_15k_steps(tmp_path, compose_cfg):
+    train(compose_cfg(["experiment=cartpole_nfq", "total_steps=15000", "eval.every_steps=1000", "progress=false",
+                       "eval.video=false", "torch_threads=1"], tmp_path))  # MLP [64, 64], 10 eval episodes
     result = json.loads((tmp_path / "eval.json").read_text())
     assert result["steps_to_threshold"] is not None and result["steps_to_threshold"] <= 15000

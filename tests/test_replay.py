@@ -8,6 +8,7 @@ import pytest
 from orbcatch.dqn.replay import ReplayMemory, bytes_needed
 from orbcatch.dqn.sum_tree import SumTree
 from orbcatch.envs.preprocessing import make_env
+from orbcatch.errors import ConfigError
 
 
 def fill_with_naive_copy(memory: ReplayMemory, n_envs: int, steps: int, seed: int = 0):
@@ -40,9 +41,10 @@ def test_rebuilt_stacks_equal_naive_buffer_across_episode_starts_and_wraparound(
     memory = ReplayMemory(60 * n_envs, (4, 42, 42), np.uint8, n_envs=n_envs, frame_stack=4)
     naive = fill_with_naive_copy(memory, n_envs, steps=150)  # wraps the 60-slot ring twice
     assert memory.written.min() > memory.cap
-    rows, cols = np.nonzero(memory.sampleable)
-    assert len(rows) > 40 * n_envs
-    batch = memory._gather(rows, cols, np.ones(len(rows), np.float32))
+    assert memory.sampleable.sum() > 40 * n_envs
+    batch = memory.sample(4000)  # with replacement: every sampleable slot, many times over
+    rows, cols = batch.indices // n_envs, batch.indices % n_envs
+    assert len(np.unique(batch.indices)) == memory.sampleable.sum()  # all of them were checked
     episode_starts = 0
     for b, (r, c) in enumerate(zip(rows, cols)):
         obs, action, reward, next_obs, term = naive[(int(r), int(c))]
@@ -51,7 +53,7 @@ def test_rebuilt_stacks_equal_naive_buffer_across_episode_starts_and_wraparound(
         assert batch.actions[b] == action and batch.rewards[b] == reward
         assert batch.dones[b] == float(term) and batch.discounts[b] == pytest.approx(0.99)
         episode_starts += memory.t[r, c] < 3
-    assert episode_starts > 10  # stacks padded at episode starts were among those checked
+    assert episode_starts > 40  # stacks padded at episode starts were among those checked
 
 
 def test_bytes_per_transition_is_about_one_frame():
@@ -67,12 +69,20 @@ def test_n_step_returns_against_hand_computation():
     for t, (r, d) in enumerate(zip(rewards[:4], terminated[:4])):
         obs, nxt = np.full((1, 3), t, np.float32), np.full((1, 3), t + 1, np.float32)
         memory.add(obs, np.array([t % 3]), np.array([r]), nxt, np.array([d]), np.array([False]))
-    b = memory._gather(np.array([0, 1, 2]), np.array([0, 0, 0]), np.ones(3, np.float32))
-    # slot 0: 1 + .5*2 + .25*4 = 3, bootstrap from s_3 with .5^3, not terminated
-    np.testing.assert_allclose(b.rewards, [3.0, 2 + 0.5 * 4 + 0.25 * 8, 4 + 0.5 * 8])
-    np.testing.assert_allclose(b.discounts, [0.125, 0.125, 0.25])
-    np.testing.assert_array_equal(b.dones, [0.0, 1.0, 1.0])
-    np.testing.assert_array_equal(b.next_obs[:, 0], [3.0, 4.0, 4.0])  # s_4 is the final state
+    for t in (10, 11):  # two steps of the next episode: slots 2 and 3 now have their 3 successors stored
+        memory.add(np.full((1, 3), t, np.float32), np.array([0]), np.array([16.0]), np.full((1, 3), t + 1, np.float32),
+                   np.array([False]), np.array([False]))
+    b = memory.sample(200)
+    # (G, gamma^m, done, s') of each start slot; slot 0: 1 + .5*2 + .25*4 = 3, bootstrap from s_3
+    # with .5^3, not terminated; the others end at the termination, s_4 the final state
+    expected = {0: (3.0, 0.125, 0.0, 3.0), 1: (2 + 0.5 * 4 + 0.25 * 8, 0.125, 1.0, 4.0),
+                2: (4 + 0.5 * 8, 0.25, 1.0, 4.0), 3: (8.0, 0.5, 1.0, 4.0)}
+    assert set(b.indices.tolist()) == set(expected)
+    want = np.array([expected[i] for i in b.indices.tolist()])
+    np.testing.assert_allclose(b.rewards, want[:, 0])
+    np.testing.assert_allclose(b.discounts, want[:, 1])
+    np.testing.assert_array_equal(b.dones, want[:, 2])
+    np.testing.assert_array_equal(b.next_obs[:, 0], want[:, 3])
 
 
 def test_truncation_keeps_the_bootstrap_and_final_state():
@@ -80,10 +90,11 @@ def test_truncation_keeps_the_bootstrap_and_final_state():
     memory.add(np.zeros((1, 2)), np.array([1]), np.array([1.0]), np.ones((1, 2)), np.array([False]), np.array([True]))
     memory.add(np.full((1, 2), 5.0), np.array([2]), np.array([0.0]), np.full((1, 2), 6.0),
                np.array([False]), np.array([False]))
-    b = memory._gather(np.array([0]), np.array([0]), np.ones(1, np.float32))
-    assert b.dones[0] == 0.0  # truncated: the bootstrap stays
-    np.testing.assert_array_equal(b.next_obs[0], [1.0, 1.0])  # the final observation, not the reset one
     assert not memory.sampleable[1, 0]  # the final-state slot is never a transition start
+    b = memory.sample(8)
+    assert (b.indices == 0).all()  # the only transition: (0, 0) -> (1, 1), truncated
+    assert (b.dones == 0.0).all() and (b.rewards == 1.0).all()  # truncated: the bootstrap stays
+    np.testing.assert_array_equal(b.next_obs, np.ones((8, 2)))  # the final observation, not the reset one
 
 
 def test_sampling_only_returns_sampleable_slots():
@@ -119,7 +130,7 @@ def test_sum_tree_totals_and_draws():
 
 
 def test_memory_that_would_not_fit_is_refused_before_allocating():
-    with pytest.raises(MemoryError, match="needs .* GiB .* allowed: a smaller agent.buffer_size"):
+    with pytest.raises(ConfigError, match="needs .* GiB .* allowed: a smaller agent.buffer_size"):
         ReplayMemory(10**9, (4, 84, 84), np.uint8, frame_stack=4)
     assert bytes_needed(10**6, (4, 84, 84), np.uint8, 4) < 7.2e9
 

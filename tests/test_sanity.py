@@ -7,20 +7,21 @@ import re
 import numpy as np
 import pytest
 
-from orbcatch.tools.debug import BACKGROUND, CHOSEN, PANEL_WIDTH, annotate, frame_stack_grid
+from orbcatch.config.build import env_factory
+from orbcatch.experiment.debug import BACKGROUND, CHOSEN, PANEL_WIDTH, annotate, frame_stack_grid
 from orbcatch.experiment.evaluation import evaluate
-from orbcatch.tools.sanity import compose_config, main, run_sanity
+from orbcatch.tools.sanity import main, run_sanity
 
-CARTPOLE = ["env=cartpole", "torch_threads=1"]
+CARTPOLE = ["experiment=cartpole_dqn", "torch_threads=1"]  # the tuned DQN on CartPole: seconds
 
 
 def statuses(results) -> dict[str, str]:
     return {r.name: r.status for r in results}
 
 
-def test_sanity_passes_on_the_default_configuration():
+def test_sanity_passes_on_the_default_configuration(compose_cfg):
     lines: list[str] = []
-    cfg = compose_config(["torch_threads=1"])
+    cfg = compose_cfg(["torch_threads=1"])
     results = run_sanity(cfg, episodes=2, report=lines.append)
     assert statuses(results) == {"config": "PASS", "plugins": "PASS", "overfit_batch": "PASS",
                                  "loss_decreases": "PASS", "target_network": "PASS",
@@ -29,9 +30,7 @@ def test_sanity_passes_on_the_default_configuration():
     # evaluation protocol's own numbers
     syncs = (cfg.total_steps - cfg.agent.learning_starts) // cfg.agent.target_update_interval
     assert f"{syncs} syncs after learning starts" in lines[4]
-    from orbcatch import builders
-
-    left = evaluate(lambda obs: np.ones(len(obs), int), builders.env_factory(cfg), 2, cfg.eval.seed)
+    left = evaluate(lambda obs: np.ones(len(obs), int), env_factory(cfg), 2, cfg.eval.seed)
     assert f"game score {left['return_mean']:.2f} +- {left['return_std']:.2f}" in lines[6]
     first, last = map(float, re.search(r": ([\d.e-]+) -> ([\d.e-]+) after", lines[3]).groups())
     assert last < 0.5 * first

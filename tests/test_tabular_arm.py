@@ -1,4 +1,4 @@
-"""Deck 000's path planning of a 2-joint arm with policy iteration."""
+"""Lecture 000's path planning of a 2-joint arm with policy iteration."""
 
 from __future__ import annotations
 

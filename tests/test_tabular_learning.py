@@ -25,8 +25,8 @@ def slide_state(mdp, name: str) -> int:
 
 
 def test_q_learning_update_is_the_slide_rule():
-    """Deck 000: Q(S11, up) = 0 + 0.9 * 100 = 90, Q(S10, right) = 0 + 0.9 * 90 = 81 (alpha = 1);
-    deck 002's (1 - alpha) Q + alpha [r + gamma max Q] for alpha = 0.5."""
+    """Lecture 000: Q(S11, up) = 0 + 0.9 * 100 = 90, Q(S10, right) = 0 + 0.9 * 90 = 81 (alpha = 1);
+    lecture 002's (1 - alpha) Q + alpha [r + gamma max Q] for alpha = 0.5."""
     Q = np.zeros((3, 4))
     Q[2] = [0, 100, 0, 0]
     q_learning_update(Q, 1, NORTH, 0.0, 2, False, 0.9, 1.0)
@@ -38,7 +38,7 @@ def test_q_learning_update_is_the_slide_rule():
 
 
 def test_q_learning_gridworld_reaches_the_slide_values():
-    """Deck 000 'Example: GridWorld (3)', gamma 0.9, alpha 1: along the path S1 -> S2 -> S6 -> S10 -> S11
+    """Lecture 000 'Example: GridWorld (3)', gamma 0.9, alpha 1: along the path S1 -> S2 -> S6 -> S10 -> S11
     -> S15 -> G the learned Q-values are 59, 65.6, 72.9, 81, 90, 100.
 
     The slide prints 60 for Q(S2, up). That is a slide error: Q(S1, right) = 0.9 * max Q(S2, .) = 59
@@ -57,7 +57,7 @@ def test_q_learning_gridworld_reaches_the_slide_values():
 
 
 def test_backward_replay_spreads_the_goal_reward_down_the_whole_path_at_once():
-    """Deck 000 'Experience Replay (4)': 'a learning path can be used in the reverse direction, thus
+    """Lecture 000 'Experience Replay (4)': 'a learning path can be used in the reverse direction, thus
     the information is spread faster'. After the first episode, replayed backwards, the last
     transition into each state of the path carries gamma^k * 100; plain Q-learning has only the
     final step's 100 (every earlier update saw Q = 0 ahead)."""
@@ -204,7 +204,7 @@ def test_q_learning_with_boltzmann_and_decaying_alpha_solves_the_4x3_world():
 
 
 def test_certainty_equivalence_estimates_the_slip_and_plans_the_optimal_policy():
-    """Deck 002: P_sa(s') = #(a in s -> s') / #(a in s). Random exploration on the 4x3 world with
+    """Lecture 002: P_sa(s') = #(a in s -> s') / #(a in s). Random exploration on the 4x3 world with
     slip 0.2 recovers P(north -> above) = 0.8 and the optimal greedy policy."""
     mdp, layout = gridworld_4x3(slip=0.2)
     r = certainty_equivalence(make_env(mdp, 100), episodes=400, gamma=0.99, explorer=epsilon_greedy(1.0),
@@ -224,7 +224,7 @@ def test_certainty_equivalence_estimates_the_slip_and_plans_the_optimal_policy()
 
 
 def test_backstep_punishment_reward():
-    """r_BP: 100 into the goal, -1 for a step straight back, 0 else (deck 000)."""
+    """r_BP: 100 into the goal, -1 for a step straight back, 0 else (lecture 000)."""
     mdp, _ = q_learning_gridworld(4, 4, gamma=0.9, start="corner")
     env = BackstepPunishment(make_env(mdp))
     env.reset(seed=0)
@@ -233,7 +233,7 @@ def test_backstep_punishment_reward():
 
 
 def test_reward_distance_reduction_rewards_and_the_loop_it_creates():
-    """r_RDR: 100 into the goal, 50 for getting closer, 0 else (deck 000). With gamma 0.9 it makes the
+    """r_RDR: 100 into the goal, 50 for getting closer, 0 else (lecture 000). With gamma 0.9 it makes the
     optimal policy circle: +50, 0, +50, ... is worth 50 / (1 - 0.81) = 263 > 100, so the greedy
     policy of the shaped world never enters G. Not on the slide; see shaping.py."""
     mdp, layout = q_learning_gridworld(4, 4, gamma=0.9, start="corner")

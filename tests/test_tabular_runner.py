@@ -9,6 +9,8 @@ from pathlib import Path
 import pytest
 from omegaconf import OmegaConf
 
+from orbcatch.config.compose import compose_config
+from orbcatch.errors import ConfigError
 from orbcatch.tabular.runner import run_tabular
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
@@ -102,7 +104,7 @@ def test_same_seed_same_result(tmp_path):
 def test_bad_config_fails_with_one_clear_line(field, value, message, tmp_path):
     cfg = make_cfg("value_iteration", "gridworld_4x3")
     OmegaConf.update(cfg, field, value, force_add=True)
-    with pytest.raises(ValueError, match=message):
+    with pytest.raises(ConfigError, match=message):  # train.py prints it as one line (exit 2)
         run_tabular(cfg, tmp_path)
     assert not (tmp_path / "eval.json").exists()
 
@@ -115,19 +117,16 @@ def test_explicit_world_and_a_bad_p_matrix(tmp_path):
                             "env": good, "eval": {"episodes": 2}})
     assert run_tabular(cfg, tmp_path / "good")["return_mean"] == 1.0
     cfg.env.P = [[[0.5, 0.4]], [[0.0, 1.0]]]
-    with pytest.raises(ValueError, match=r"P\[s=0, a=0, :\] sums to 0.9; every row of P must sum to 1"):
+    with pytest.raises(ConfigError, match=r"P\[s=0, a=0, :\] sums to 0.9; every row of P must sum to 1"):
         run_tabular(cfg, tmp_path / "bad")
 
 
 def test_hydra_compose_with_the_slide_overrides(tmp_path):
     """The config groups compose under Hydra with the issue's command-line overrides."""
-    from hydra import compose, initialize_config_dir
-
     shutil.copytree(CONF / "agent", tmp_path / "agent")
     shutil.copytree(CONF / "env", tmp_path / "env")
     (tmp_path / "config.yaml").write_text("defaults:\n  - agent: value_iteration\n  - env: gridworld_4x3\n"
                                           "  - _self_\nseed: 0\n")
-    with initialize_config_dir(config_dir=str(tmp_path), version_base=None):
-        cfg = compose("config", overrides=["env.slip=0.01", "agent.gamma=0.99"])
+    cfg = compose_config(["env.slip=0.01", "agent.gamma=0.99"], conf_dir=tmp_path)
     result = run_tabular(cfg, tmp_path / "run")
     assert [round(v, 2) for v in result["values"][2]] == [0.85, 0.87, 0.90, 0.86]

@@ -15,7 +15,7 @@ from orbcatch.tabular.gridworlds import gridworld_4x3, gridworld_4x4
 
 NORTH, EAST, SOUTH, WEST = range(4)
 
-# Deck 002's tables, rows top to bottom; None is the wall, +1 / -1 the exits.
+# Lecture 002's tables, rows top to bottom; None is the wall, +1 / -1 the exits.
 TABLE_08_099 = [[0.86, 0.90, 0.93, 1], [0.82, None, 0.69, -1], [0.78, 0.75, 0.71, 0.49]]
 TABLE_099_099 = [[0.91, 0.94, 0.97, 1], [0.88, None, 0.93, -1], [0.85, 0.87, 0.90, 0.86]]
 TABLE_08_09 = [[0.58, 0.70, 0.82, 1], [0.48, None, 0.52, -1], [0.39, 0.34, 0.41, 0.20]]
@@ -116,7 +116,7 @@ def test_4x3_all_solvers_agree():
         np.testing.assert_allclose(values, reference, atol=1e-9)
 
 
-# Sutton & Barto Figure 4.1 (deck 000 'Iterative Policy-Evaluation for the Gridworld'), two-array sweeps.
+# Sutton & Barto Figure 4.1 (lecture 000 'Iterative Policy-Evaluation for the Gridworld'), two-array sweeps.
 FIG_4_1 = {
     1: [[0, -1, -1, -1], [-1, -1, -1, -1], [-1, -1, -1, -1], [-1, -1, -1, 0]],
     2: [[0, -1.75, -2, -2], [-1.75, -2, -2, -2], [-2, -2, -2, -1.75], [-2, -2, -1.75, 0]],
@@ -145,7 +145,7 @@ def test_4x4_random_policy_converges_to_textbook_values():
 
 
 def test_4x4_greedy_policy_is_optimal_from_k_3():
-    """Deck 000: 'The greedy policy for V_k(s) is optimal for k >= 3' (and not yet at k = 2).
+    """Lecture 000: 'The greedy policy for V_k(s) is optimal for k >= 3' (and not yet at k = 2).
     All actions tied for the max in V_k must be optimal actions (Q* within 1e-9 of V*)."""
     mdp, _ = gridworld_4x4()
     q_star = mdp.q_values(value_iteration_vectorised(mdp, 1e-12).values)

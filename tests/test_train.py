@@ -8,30 +8,16 @@ import sys
 from pathlib import Path
 
 import pytest
-from hydra import compose, initialize_config_dir
 from hydra.errors import MissingConfigException
-from omegaconf import open_dict
 
-from orbcatch import builders
+from orbcatch.config.build import env_factory, env_kwargs, q_network
+from orbcatch.errors import ConfigError
 from orbcatch.experiment.checkpoint import CheckpointError, load_checkpoint
-from orbcatch.config.checks import ConfigError
-from orbcatch.experiment.run import TrainingDiverged
+from orbcatch.experiment.context import TrainingDiverged
 from orbcatch.training import train
 
 ROOT = Path(__file__).resolve().parents[1]
 CONF = ROOT / "conf"
-TINY_CARTPOLE = ["env=cartpole", "total_steps=600", "agent.learning_starts=100", "agent.train_freq=4",
-                 "agent.gradient_steps=1", "agent.buffer_size=1000", "eval.every_steps=300", "eval.episodes=2",
-                 "checkpoint.every_steps=300", "progress=false", "eval.video=false", "torch_threads=1"]
-
-
-def compose_cfg(overrides, run_dir: Path | None = None):
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        cfg = compose("config", overrides=list(overrides))
-    if run_dir is not None:
-        with open_dict(cfg):
-            cfg.run_dir = str(run_dir)
-    return cfg
 
 
 def options(group: str) -> list[str]:
@@ -39,42 +25,42 @@ def options(group: str) -> list[str]:
 
 
 @pytest.mark.parametrize("model", options("model"))
-def test_every_model_composes_and_instantiates(model):
+def test_every_model_composes_and_instantiates(model, compose_cfg):
     env = "env=cartpole" if "mlp" in model else "env=level1"
     cfg = compose_cfg([env, f"model={model}"])
-    net = builders.q_network(cfg, (4,) if "mlp" in model else (4, 84, 84), 3)
+    net = q_network(cfg, (4,) if "mlp" in model else (4, 84, 84), 3)
     assert sum(p.numel() for p in net.parameters()) > 1000
 
 
 @pytest.mark.parametrize("env", [e for e in options("env") if e.startswith("level") or e == "cartpole"])
 @pytest.mark.parametrize("preprocess", options("preprocess"))
-def test_every_env_and_preprocess_builds(env, preprocess):
+def test_every_env_and_preprocess_builds(env, preprocess, compose_cfg):
     cfg = compose_cfg([f"env={env}", f"preprocess={preprocess}"])
-    e = builders.env_factory(cfg)()
+    e = env_factory(cfg)()
     obs, _ = e.reset(seed=0)
     assert e.observation_space.contains(obs)
 
 
 @pytest.mark.parametrize("reward", options("reward"))
-def test_every_reward_composes(reward):
+def test_every_reward_composes(reward, compose_cfg):
     cfg = compose_cfg([f"reward={reward}"])
-    kwargs = builders.env_kwargs(cfg)
+    kwargs = env_kwargs(cfg)
     assert set(kwargs["shaping"]) == set(cfg.reward.terms)
 
 
 @pytest.mark.parametrize("agent", options("agent"))
-def test_every_agent_composes(agent):
+def test_every_agent_composes(agent, compose_cfg):
     cfg = compose_cfg([f"agent={agent}"])
     assert cfg.agent.family in ("online", "tabular", "nfq", "sb3")
 
 
-def test_unknown_group_value_is_refused():
+def test_unknown_group_value_is_refused(compose_cfg):
     with pytest.raises(MissingConfigException, match="Could not find 'env/level9'"):
         compose_cfg(["env=level9"])
 
 
-def test_tiny_run_writes_a_complete_run_directory(tmp_path):
-    score = train(compose_cfg(TINY_CARTPOLE + ["eval.video=true"], tmp_path))
+def test_tiny_run_writes_a_complete_run_directory(tmp_path, compose_cfg, tiny_cartpole):
+    score = train(compose_cfg(tiny_cartpole + ["eval.video=true"], tmp_path))
     result = json.loads((tmp_path / "eval.json").read_text())
     assert score == result["return_mean"]
     for key in ("episodes", "return_mean", "return_std", "env_steps", "wall_seconds", "sps"):
@@ -94,11 +80,11 @@ def test_tiny_run_writes_a_complete_run_directory(tmp_path):
     assert "eval/video" in tags["images"]
 
 
-def test_resume_continues_the_same_run(tmp_path):
-    train(compose_cfg(TINY_CARTPOLE, tmp_path))
+def test_resume_continues_the_same_run(tmp_path, compose_cfg, tiny_cartpole):
+    train(compose_cfg(tiny_cartpole, tmp_path))
     first = load_checkpoint(tmp_path)
     assert first["global_step"] == 600
-    train(compose_cfg(TINY_CARTPOLE + [f"resume={tmp_path}", "total_steps=900"]))
+    train(compose_cfg(tiny_cartpole + [f"resume={tmp_path}", "total_steps=900"]))
     resumed = load_checkpoint(tmp_path)
     assert resumed["global_step"] == 900
     assert resumed["agent"]["updates"] > first["agent"]["updates"]
@@ -106,10 +92,10 @@ def test_resume_continues_the_same_run(tmp_path):
     assert result["env_steps"] == 900 and result["history"][0]["step"] == 300
 
 
-def test_two_runs_with_the_same_seed_are_identical(tmp_path):
+def test_two_runs_with_the_same_seed_are_identical(tmp_path, compose_cfg, tiny_cartpole):
     results = []
     for name in ("a", "b"):
-        train(compose_cfg(TINY_CARTPOLE, tmp_path / name))
+        train(compose_cfg(tiny_cartpole, tmp_path / name))
         state = load_checkpoint(tmp_path / name)
         results.append((json.loads((tmp_path / name / "eval.json").read_text())["scores"],
                         state["agent"]["q_network"]))
@@ -119,12 +105,12 @@ def test_two_runs_with_the_same_seed_are_identical(tmp_path):
 
 
 @pytest.mark.parametrize("agent", ["dqn", "sb3_dqn"])
-def test_evaluating_more_often_leaves_training_unchanged(tmp_path, agent):
+def test_evaluating_more_often_leaves_training_unchanged(tmp_path, agent, compose_cfg, tiny_cartpole):
     """The evaluation draws from its own generator (also with eval.epsilon > 0): the weights
     after 600 steps are the same whether the run was evaluated 2 or 6 times."""
     weights = []
     for name, every in (("few", 300), ("many", 100)):
-        train(compose_cfg([*TINY_CARTPOLE, f"agent={agent}", f"eval.every_steps={every}", "eval.epsilon=0.1"],
+        train(compose_cfg([*tiny_cartpole, f"agent={agent}", f"eval.every_steps={every}", "eval.epsilon=0.1"],
                           tmp_path / name))
         state = load_checkpoint(tmp_path / name)["agent"]
         weights.append(state.get("q_network", state.get("policy")))
@@ -142,29 +128,29 @@ def test_evaluating_more_often_leaves_training_unchanged(tmp_path, agent):
     ("device=tpu", "device = 'tpu' is unknown"),
     ("keep_heap=sometimes", "keep_heap = .sometimes. is out of range; allowed: true or false"),
 ])
-def test_bad_values_are_refused_before_training(tmp_path, override, match):
-    with pytest.raises((ConfigError, ValueError), match=match):
-        train(compose_cfg(TINY_CARTPOLE + [override], tmp_path))
+def test_bad_values_are_refused_before_training(tmp_path, override, match, compose_cfg, tiny_cartpole):
+    with pytest.raises(ConfigError, match=match):
+        train(compose_cfg(tiny_cartpole + [override], tmp_path))
     assert not (tmp_path / "eval.json").exists() and not (tmp_path / "checkpoints").exists()
 
 
-def test_replay_memory_larger_than_ram_is_refused(tmp_path):
-    with pytest.raises(MemoryError, match="allowed: a smaller agent.buffer_size"):
+def test_replay_memory_larger_than_ram_is_refused(tmp_path, compose_cfg):
+    with pytest.raises(ConfigError, match="needs .* GiB .* allowed: a smaller agent.buffer_size"):
         train(compose_cfg(["env=level1", "agent.buffer_size=100000000", "progress=false"], tmp_path))
     assert not (tmp_path / "checkpoints").exists()
 
 
-def test_missing_and_corrupt_checkpoints(tmp_path):
+def test_missing_and_corrupt_checkpoints(tmp_path, compose_cfg, tiny_cartpole):
     with pytest.raises(CheckpointError, match="does not exist"):
-        train(compose_cfg(TINY_CARTPOLE + [f"resume={tmp_path / 'nope'}"]))
+        train(compose_cfg(tiny_cartpole + [f"resume={tmp_path / 'nope'}"]))
     bad = tmp_path / "bad.pt"
     bad.write_bytes(b"not a checkpoint")
     with pytest.raises(CheckpointError, match="corrupt or unreadable"):
-        train(compose_cfg(TINY_CARTPOLE + [f"resume={bad}"]))
+        train(compose_cfg(tiny_cartpole + [f"resume={bad}"]))
 
 
-def test_a_loss_that_explodes_stops_the_run_and_keeps_the_last_good_checkpoint(tmp_path):
-    overrides = TINY_CARTPOLE + ["model._target_=tests.plugins.broken_nets.ExplodingQNetwork",
+def test_a_loss_that_explodes_stops_the_run_and_keeps_the_last_good_checkpoint(tmp_path, compose_cfg, tiny_cartpole):
+    overrides = tiny_cartpole + ["model._target_=tests.plugins.broken_nets.ExplodingQNetwork",
                                  "agent.learning_starts=400", "checkpoint.every_steps=200", "agent.max_grad_norm=null"]
     with pytest.raises(TrainingDiverged, match="the TD loss became"):
         train(compose_cfg(overrides, tmp_path))
@@ -185,8 +171,8 @@ def test_cli_errors_are_one_line_with_a_nonzero_exit(tmp_path):
     assert len(missing.stderr.strip().splitlines()) == 1
 
 
-def test_evaluate_py_prints_the_table_and_writes_json(tmp_path):
-    train(compose_cfg(TINY_CARTPOLE, tmp_path))
+def test_evaluate_py_prints_the_table_and_writes_json(tmp_path, compose_cfg, tiny_cartpole):
+    train(compose_cfg(tiny_cartpole, tmp_path))
     done = run_cli("evaluate.py", f"checkpoint={tmp_path}", "episodes=3", "video=false")
     assert done.returncode == 0, done.stderr
     assert "| episodes | mean | std | min | max | catch rate |" in done.stdout
@@ -194,13 +180,13 @@ def test_evaluate_py_prints_the_table_and_writes_json(tmp_path):
     assert result["episodes"] == 3 and len(result["scores"]) == 3
 
 
-def test_vector_envs_store_final_observations_and_count_steps(tmp_path):
-    train(compose_cfg(TINY_CARTPOLE + ["num_envs=3", "total_steps=900"], tmp_path))
+def test_vector_envs_store_final_observations_and_count_steps(tmp_path, compose_cfg, tiny_cartpole):
+    train(compose_cfg(tiny_cartpole + ["num_envs=3", "total_steps=900"], tmp_path))
     result = json.loads((tmp_path / "eval.json").read_text())
     assert result["env_steps"] == 900 and result["episodes_trained"] >= 20
 
 
-def test_pixel_level1_tiny_run_with_frame_stacks(tmp_path):
+def test_pixel_level1_tiny_run_with_frame_stacks(tmp_path, compose_cfg):
     overrides = ["env=level1", "total_steps=300", "agent.learning_starts=100", "agent.buffer_size=500",
                  "eval.every_steps=0", "eval.episodes=1", "checkpoint.every_steps=0", "progress=false",
                  "torch_threads=1", "env.max_episode_steps=100", "preprocess=gray64_stack4"]
@@ -210,7 +196,7 @@ def test_pixel_level1_tiny_run_with_frame_stacks(tmp_path):
     assert (tmp_path / "eval.gif").is_file()
 
 
-def test_curriculum_moves_the_same_agent_up_the_levels(tmp_path):
+def test_curriculum_moves_the_same_agent_up_the_levels(tmp_path, compose_cfg):
     overrides = ["experiment=curriculum", "total_steps=600", "agent.learning_starts=100", "agent.buffer_size=1000",
                  "eval.every_steps=200", "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0",
                  "progress=false", "torch_threads=1", "env.max_episode_steps=60",
@@ -222,7 +208,7 @@ def test_curriculum_moves_the_same_agent_up_the_levels(tmp_path):
     assert sorted(set(levels)) == sorted(set(levels) & {1, 3, 5})
 
 
-def test_a_resumed_curriculum_goes_on_at_its_last_level(tmp_path):
+def test_a_resumed_curriculum_goes_on_at_its_last_level(tmp_path, compose_cfg):
     overrides = ["experiment=curriculum", "agent.learning_starts=100", "agent.buffer_size=1000",
                  "eval.every_steps=200", "eval.episodes=2", "eval.epsilon=1.0", "eval.video=false",
                  "checkpoint.every_steps=200", "progress=false", "torch_threads=1", "env.max_episode_steps=300",
@@ -236,6 +222,28 @@ def test_a_resumed_curriculum_goes_on_at_its_last_level(tmp_path):
     assert history[:2] == first and history[2]["level"] == 5  # on at level 5, not back at level 1
 
 
-def test_curriculum_with_an_unknown_level_is_refused(tmp_path):
-    with pytest.raises(ValueError, match="curriculum.levels = \\[1, 9\\] names unknown levels \\[9\\]"):
+def test_curriculum_with_an_unknown_level_is_refused(tmp_path, compose_cfg):
+    with pytest.raises(ConfigError, match="curriculum.levels = \\[1, 9\\] names unknown levels \\[9\\]"):
         train(compose_cfg(["experiment=curriculum", "curriculum.levels=[1,9]", "progress=false"], tmp_path))
+
+
+def test_an_env_file_sets_env_keys_only_and_presets_carry_the_tuned_agent(compose_cfg):
+    """``env=cartpole agent=nfq`` gets NFQ's own defaults; the tuned DQN settings are a preset."""
+    nfq = compose_cfg(["env=cartpole", "agent=nfq"])
+    assert "lr" not in nfq.agent and "train_freq" not in nfq.agent and nfq.agent.epochs == 100
+    assert (nfq.model._target_, nfq.preprocess.frame_stack, dict(nfq.reward.terms)) == ("orbcatch.dqn.networks.mlp", 1, {})
+    tuned = compose_cfg(["experiment=cartpole_dqn"])
+    assert (tuned.agent.name, tuned.agent.lr, tuned.agent.train_freq, tuned.agent.gradient_steps) == ("dqn", 2.3e-3, 256, 128)
+    assert tuned.model.hidden_sizes == [256, 256] and tuned.total_steps == 50000
+    assert compose_cfg(["experiment=cartpole_dqn", "agent=sb3_dqn"]).agent.lr == 2.3e-3  # the same keys
+
+
+def test_a_preset_with_an_agent_it_is_not_for_is_refused_in_one_line(tmp_path, compose_cfg):
+    with pytest.raises(ConfigError, match=r"experiment=cartpole_dqn is a preset for agent.family in "
+                                          r"\['online', 'sb3'\], but agent.family = 'nfq'") as err:
+        train(compose_cfg(["experiment=cartpole_dqn", "agent=nfq", "progress=false"], tmp_path))
+    assert "\n" not in str(err.value)
+    assert not (tmp_path / "checkpoints").exists() and not (tmp_path / "eval.json").exists()
+    cli = run_cli("train.py", "experiment=cartpole_dqn", "agent=nfq", f"run_dir={tmp_path}",
+                  "hydra.run.dir=" + str(tmp_path / "h"))
+    assert cli.returncode == 2 and cli.stderr.strip() == f"error: {err.value}"

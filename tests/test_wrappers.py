@@ -5,6 +5,8 @@ import numpy as np
 import pytest
 
 from orbcatch.envs.preprocessing import make_env
+from orbcatch.errors import ConfigError, OrbCatchError
+from orbcatch.plugins import PluginError
 
 STANDARD = {"frame_skip": 2, "grayscale": True, "resize": [84, 84], "frame_stack": 4}
 
@@ -50,16 +52,17 @@ def test_a_students_wrapper_is_applied_last():
     assert env.step(0)[1] == 2.0
 
 
-@pytest.mark.parametrize("pre, match", [
-    ({"frame_skipp": 2}, "unknown preprocess key"),
-    ({"frame_skip": 0}, "frame_skip = 0"),
-    ({"wrappers": [lambda e: 3]}, "returned int"),
+@pytest.mark.parametrize("pre, error, match", [
+    ({"frame_skipp": 2}, ConfigError, "unknown preprocess key"),
+    ({"frame_skip": 0}, ConfigError, "frame_skip = 0"),
+    ({"wrappers": [lambda e: 3]}, PluginError, "returned int"),
 ])
-def test_bad_preprocess_is_refused(pre, match):
-    with pytest.raises((ValueError, TypeError), match=match):
+def test_bad_preprocess_is_refused(pre, error, match):
+    with pytest.raises(error, match=match) as err:
         make_env("CartPole-v1", preprocess=pre)
+    assert isinstance(err.value, OrbCatchError)  # train.py prints it as one line
 
 
 def test_unknown_env_id():
-    with pytest.raises(ValueError, match="unknown Gymnasium env id 'Nope-v0'"):
+    with pytest.raises(ConfigError, match="unknown Gymnasium env id 'Nope-v0'"):
         make_env("Nope-v0")

@@ -3,7 +3,7 @@
     python train.py reward.fn._target_=examples.student.reward.closer_to_the_orb
     python train.py reward.fn._target_=examples.student.reward.closer_to_the_orb +reward.fn.weight=0.2
 
-A reward function gets one ``orbcatch.plugins.contract.Transition`` (state, action, next_state, the
+A reward function gets one ``orbcatch.plugins.Transition`` (state, action, next_state, the
 env's reward, the unshaped game ``score``, terminated, truncated, info) and returns a float.
 The game score is still what is logged and compared (``charts/episodic_game_score``); the
 reward you return shows as ``charts/episodic_return``.
@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from orbcatch.plugins.contract import Transition
+from orbcatch.plugins import Transition
 
 BASKET_X, FIRST_ORB, ORB_FEATURES = 0, 4, 6  # the state layout of OrbCatchEnv's docstring
 

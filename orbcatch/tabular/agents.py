@@ -167,4 +167,3 @@ AGENTS: dict[str, Callable[..., Solution]] = {
                             q_learning, sarsa, experience_replay, monte_carlo, td0, td_lambda,
                             certainty_equivalence)
 }
-PREDICTION = {"policy_evaluation", "monte_carlo", "td0", "td_lambda"}

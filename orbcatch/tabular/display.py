@@ -68,8 +68,3 @@ def heatmap_figure(values: np.ndarray, layout: GridLayout, policy: np.ndarray | 
     ax.set_title(title, fontsize=10)
     fig.tight_layout()
     return fig
-
-
-def save_heatmap(fig: Figure, path: str) -> None:
-    fig.savefig(path, dpi=100)
-    plt.close(fig)

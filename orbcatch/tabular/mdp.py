@@ -102,9 +102,6 @@ class MDP:
         """``Q(s, a) = sum_s' P^a_ss' [R^a_ss' + gamma V(s')]`` (slide 000, policy improvement), (S, A)."""
         return self.expected_reward + self.gamma * self.expected_next_value(V)
 
-    def with_gamma(self, gamma: float) -> MDP:
-        return MDP(self.P, self.R, gamma, self.terminal, self.start, self.name, dict(self.info))
-
     @classmethod
     def from_state_rewards(cls, P: np.ndarray, R_s: np.ndarray, gamma: float, **kwargs: Any) -> MDP:
         """Slide 002's form: the reward R(s) is collected in s, whatever the action and successor."""

@@ -1,7 +1,7 @@
 """The front door for the tabular agents: ``python train.py agent=value_iteration env=gridworld_4x3``.
 
 ``train(cfg)`` hands every config with ``agent.family: tabular`` to :func:`run_tabular`. It checks
-the config (one ValueError line naming the field and its allowed values, before any work), builds
+the config (one ``ConfigError`` line naming the field and its allowed values, before any work), builds
 the world named by ``cfg.env.name`` (``worlds.WORLDS``) with the discount ``cfg.agent.gamma``, runs
 the agent named by ``cfg.agent.name`` (``agents.AGENTS``), evaluates its greedy policy, prints the
 value table with arrows, saves ``values.png``, logs to TensorBoard and writes ``eval.json``.
@@ -18,6 +18,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from orbcatch.errors import ConfigError
 from orbcatch.experiment.evaluation import evaluate
 from orbcatch.tabular.agents import AGENTS, Solution
 from orbcatch.tabular.display import format_table, heatmap_figure
@@ -53,7 +54,7 @@ def _check_fields(group: str, params: dict[str, Any], fn: Any, what: str) -> Non
     allowed = [p for p in inspect.signature(fn).parameters if p not in hidden]
     for key, value in params.items():
         if key not in allowed:
-            raise ValueError(f"{group}.{key}: not a field of {what}; allowed fields: {', '.join(allowed)}")
+            raise ConfigError(f"{group}.{key}: not a field of {what}; allowed fields: {', '.join(allowed)}")
         if value is None:
             continue
         if key in RANGES:
@@ -62,11 +63,11 @@ def _check_fields(group: str, params: dict[str, Any], fn: Any, what: str) -> Non
                 (value >= lo if lo_in else value > lo) and (value <= hi if hi_in else value < hi))
             if not ok:
                 interval = f"{'[' if lo_in else '('}{lo}, {hi}{']' if hi_in else ')'}"
-                raise ValueError(f"{group}.{key} = {value!r}: must lie in {interval}")
+                raise ConfigError(f"{group}.{key} = {value!r}: must lie in {interval}")
         if key in CHOICES and (isinstance(value, str) or key != "start") and value not in CHOICES[key]:
-            raise ValueError(f"{group}.{key} = {value!r}: allowed values are {', '.join(CHOICES[key])}")
+            raise ConfigError(f"{group}.{key} = {value!r}: allowed values are {', '.join(CHOICES[key])}")
         if key in POSITIVE_INTS and (not isinstance(value, int) or isinstance(value, bool) or value < 1):
-            raise ValueError(f"{group}.{key} = {value!r}: must be a positive integer")
+            raise ConfigError(f"{group}.{key} = {value!r}: must be a positive integer")
 
 
 def validate(cfg: Any) -> tuple[str, dict[str, Any], str, dict[str, Any]]:
@@ -74,9 +75,9 @@ def validate(cfg: Any) -> tuple[str, dict[str, Any], str, dict[str, Any]]:
     agent_cfg, env_cfg = _plain(cfg.agent), _plain(cfg.env)
     agent, world = agent_cfg.get("name"), env_cfg.get("name")
     if agent not in AGENTS:
-        raise ValueError(f"agent.name = {agent!r}: allowed tabular agents are {', '.join(AGENTS)}")
+        raise ConfigError(f"agent.name = {agent!r}: allowed tabular agents are {', '.join(AGENTS)}")
     if world not in WORLDS:
-        raise ValueError(f"env.name = {world!r}: allowed tabular worlds are {', '.join(WORLDS)}")
+        raise ConfigError(f"env.name = {world!r}: allowed tabular worlds are {', '.join(WORLDS)}")
     agent_params = {k: v for k, v in agent_cfg.items() if k not in META}
     env_params = {k: v for k, v in env_cfg.items() if k not in META}
     _check_fields("agent", agent_params, AGENTS[agent], f"agent {agent}")
@@ -132,7 +133,10 @@ def run_tabular(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
     rng = np.random.default_rng(seed)
     gamma = float(agent_params.get("gamma", inspect.signature(AGENTS[agent]).parameters["gamma"].default))
 
-    world = WORLDS[world_name](gamma, **env_params)
+    try:
+        world = WORLDS[world_name](gamma, **env_params)
+    except ValueError as err:  # the world the config describes is not an MDP (a row of P, say): one line
+        raise ConfigError(str(err)) from err
     start = time.perf_counter()
     solution = AGENTS[agent](world, rng, **agent_params)
     wall = time.perf_counter() - start
