@@ -19,6 +19,7 @@ import argparse
 import json
 import subprocess
 import sys
+import time
 from pathlib import Path
 from typing import Any
 
@@ -27,6 +28,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ladder_jobs import LEVEL5, ROOT, ROWS, Job, compose, jobs  # noqa: E402
 
+PROJECT = {"root": ROOT}  # the checkout whose train.py / evaluate.py run (--root)
 CUE_MODES = {"shown": None, "hidden": "false", "wrong": "wrong", "frozen": "frozen"}
 
 
@@ -60,11 +62,11 @@ def run(groups: list[str], out: Path, only: list[str] | None = None) -> None:
     for job, seed in todo:
         if (job.run_dir(out, seed) / "eval.json").is_file():
             continue
-            log = out / f"{job.name}_s{seed}.log"
-            print(f"running {job.name} seed {seed} (log {log})", flush=True)
-            with open(log, "w") as fh:
-                subprocess.run([sys.executable, *job.command(out, seed)], cwd=ROOT, stdout=fh,
-                               stderr=subprocess.STDOUT, check=False)
+        log = out / f"{job.name}_s{seed}.log"
+        print(f"{time.strftime('%H:%M:%S')} running {job.name} seed {seed} (log {log})", flush=True)
+        with open(log, "w") as fh:
+            subprocess.run([sys.executable, *job.command(out, seed)], cwd=PROJECT["root"], stdout=fh,
+                           stderr=subprocess.STDOUT, check=False)
 
 
 def baselines(out: Path) -> dict[str, Any]:
@@ -93,7 +95,7 @@ def evaluate(run_dir: str, dest: Path, env_set: list[str]) -> dict[str, Any] | N
         sets = "[" + ",".join(f"'{s}'" for s in env_set) + "]"
         subprocess.run([sys.executable, "evaluate.py", f"checkpoint={run_dir}", "which=last", "episodes=10",
                         "seed=1000000", "video=false", f"out={dest}", f"env_set={sets}"],
-                       cwd=ROOT, check=False, capture_output=True)
+                       cwd=PROJECT["root"], check=False, capture_output=True)
     return load(dest / "eval_last.json")
 
 
@@ -188,11 +190,35 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> None:
     fig.savefig(path, dpi=80)
 
 
+def band_contrast(sizes: tuple[int, ...] = (64, 32, 16, 12, 8)) -> list[str]:
+    """Gray value of the cue band in the network's input (cv2 INTER_AREA resize of the 84x84
+    frame, as gymnasium's ResizeObservation) for each goal colour: does a small frame hide it?"""
+    import cv2
+    import gymnasium as gym
+
+    import orbcatch  # noqa: F401  (registers the env)
+
+    lines = ["| network input | band gray, colour 0 good | band gray, colour 1 good | background |",
+             "|---|---|---|---|"]
+    env = gym.make("orbcatch/OrbCatch-v0", level=4).unwrapped
+    env.reset(seed=0)
+    for size in sizes:
+        rows = []
+        for goal in (0, 1):
+            env.goal = goal
+            gray = cv2.cvtColor(env._observation(), cv2.COLOR_RGB2GRAY)
+            rows.append(cv2.resize(gray, (size, size), interpolation=cv2.INTER_AREA))
+        lines.append(f"| {size}x{size} | {rows[0][0, size // 2]} | {rows[1][0, size // 2]} "
+                     f"| {rows[0][size // 2, size // 2]} |")
+    return lines
+
+
 def collect(out: Path, images: Path) -> str:
     base = baselines(out)
     text = ["## Pixels", *ladder_table(out, base, "pixels"), "", "## State vector (MLP)",
             *ladder_table(out, base, "state"), "", "## Goal cue (level 4)", *cue_table(out), "",
-            "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out)]
+            "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out), "",
+            "## The cue band in small frames", *band_contrast()]
     curves(out, base, images / "ladder_curves.png")
     (out / "ladder_tables.md").write_text("\n".join(text) + "\n")
     return "\n".join(text)
@@ -204,9 +230,12 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--out", type=Path, default=ROOT / "outputs" / "ladder")
     p.add_argument("--group", nargs="*", default=["pixels", "state", "cue", "curriculum"])
     p.add_argument("--images", type=Path, default=ROOT / "docs" / "images")
+    p.add_argument("--root", type=Path, default=ROOT,
+                   help="the project checkout whose train.py and evaluate.py to run (checkpoints name its modules)")
     p.add_argument("--only", nargs="*", help="run names (e.g. pix_level2_s0), trained in this order")
     args = p.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
+    PROJECT["root"] = args.root.resolve()
     if args.command == "run":
         run(args.group, args.out.resolve(), args.only)
     print(collect(args.out.resolve(), args.images))
