@@ -129,17 +129,23 @@ def ladder_table(out: Path, base: dict[str, Any], group: str) -> list[str]:
 
 
 def cue_table(out: Path) -> list[str]:
-    seeing = {j.name: j for j in jobs()}["pix_level4"]
+    """Level 4 agents evaluated with the cue shown, hidden, wrong or frozen (evaluate.py env_set).
+    The state vector has no band: its goal entries show the same lie (wrong, frozen)."""
+    named = {j.name: j for j in jobs()}
     lines = ["| level-4 agent | cue at evaluation | game score | good caught | bad caught / ep. |",
              "|---|---|---|---|---|"]
-    for r in finished(seeing, out)[:1]:
-        for mode, value in CUE_MODES.items():
-            env_set = [] if value is None else [f"kwargs.level.show_goal_cue={value}"]
-            res = evaluate(r["run_dir"], out / "cue_evals" / mode, env_set)
-            if res:
-                lines.append(f"| trained seeing the band ({res['env_steps']:,} steps) | {mode} | "
-                             f"{res['return_mean']:.1f} | {100 * res['catch_rate']:.0f}% | "
-                             f"{bad_catches(res) / res['episodes']:.2f} |")
+    for name, what in (("pix_level4", "pixels, trained seeing the band"), ("state_level4", "state vector")):
+        for r in finished(named[name], out):
+            for mode, value in CUE_MODES.items():
+                if name.startswith("state") and mode == "hidden":
+                    continue
+                env_set = [] if value is None else [f"kwargs.level.show_goal_cue={value}"]
+                res = evaluate(r["run_dir"], out / "cue_evals" / f"{name}_s{r['seed']}_{mode}", env_set)
+                if res:
+                    lines.append(f"| {what}, seed {r['seed']} ({res['env_steps']:,} steps) | {mode} | "
+                                 f"{res['return_mean']:.1f} | {100 * res['catch_rate']:.0f}% | "
+                                 f"{bad_catches(res) / res['episodes']:.2f} |")
+    for r in finished(named["pix_level4"], out):
         at = [h for h in r["history"] if h["step"] == 80_000]
         if at:
             lines.append(f"| trained seeing the band, its evaluation at 80,000 steps | shown | "

@@ -104,3 +104,21 @@ def test_ladder_bad_catch_count_is_exact():
     result = evaluate_policy("random", 4, episodes=4)
     assert bad_catches(result) == result["bad_catches"] > 0
     assert cell([1.0, 3.0, 2.0]) == "2.0 [1.0, 3.0]" and cell([]) == "not run"
+
+
+def test_the_state_vector_shows_the_same_lie():
+    """The goal-cue test for the state-vector agent: index 2 and the orbs' good/bad flags."""
+    vectors = {}
+    for mode in (True, "wrong", "frozen"):
+        env = gym.make("orbcatch/OrbCatch-v0", level=4, obs_type="state", show_goal_cue=mode).unwrapped
+        env.reset(seed=1)
+        for _ in range(30):
+            obs, *_ = env.step(0)
+        env.goal = 1
+        vectors[mode] = env._state_vector()
+    true, wrong, frozen = vectors[True], vectors["wrong"], vectors["frozen"]
+    flags = [4 + 6 * k + 4 for k in range(6) if true[4 + 6 * k + 5] == 1.0]
+    assert len(flags) >= 2 and true[2] == -1.0 and wrong[2] == frozen[2] == 1.0
+    assert np.array_equal(wrong[flags], -true[flags]) and np.array_equal(frozen[flags], -true[flags])
+    rest = [i for i in range(len(true)) if i != 2 and i not in flags]
+    assert np.array_equal(true[rest], wrong[rest])

@@ -86,7 +86,8 @@ class OrbCatchEnv(gym.Env):
     `base` level); extra keywords override single fields (`orb_speed=90.0`).
     `show_goal_cue` (a level field) is `True`/`False`, or for the goal-cue test `"wrong"` (the
     band always shows the other colour) or `"frozen"` (it always shows colour 0, the goal of the
-    first 150 steps); the state vector always carries the true goal.
+    first 150 steps); the state vector's goal entries (index 2, the orbs' good/bad flags) show
+    the same lie.
     `render_mode="rgb_array"` draws at `render_size` (default 4x the observation height,
     arena aspect ratio); `"human"` opens a pygame window.
 
@@ -230,12 +231,15 @@ class OrbCatchEnv(gym.Env):
     def _raster(self, size: tuple[int, int]) -> Rasteriser:
         return Rasteriser(self.spec_level, self.world.width, ARENA_HEIGHT, size)
 
-    def _draw(self, raster: Rasteriser) -> np.ndarray:
+    def _shown_goal(self) -> int:
+        """The goal the observation shows: the true one, or the goal-cue test's lie."""
         cue = self.spec_level.show_goal_cue
         if cue in (False, True):
-            goal = self.goal if cue else None
-        else:  # the goal-cue test: the band lies ("wrong") or stops following the goal ("frozen")
-            goal = 1 - self.goal if cue == "wrong" else 0
+            return self.goal
+        return 1 - self.goal if cue == "wrong" else 0  # "frozen": colour 0 forever
+
+    def _draw(self, raster: Rasteriser) -> np.ndarray:
+        goal = self._shown_goal() if self.spec_level.show_goal_cue else None
         return raster.draw(self.world.basket_x, self.world.orb_cache, goal)
 
     def _observation(self) -> np.ndarray:
@@ -250,13 +254,14 @@ class OrbCatchEnv(gym.Env):
         v = np.zeros(BASKET_FEATURES + ORB_FEATURES * self.state_slots, dtype=np.float32)  # also for pixels
         v[0] = 2 * world.basket_x / world.width - 1
         v[1] = world.basket_vx / spec.basket_max_speed
-        v[2] = 1.0 if self.goal == 0 else -1.0
+        goal = self._shown_goal()
+        v[2] = 1.0 if goal == 0 else -1.0
         v[3] = self.lives / spec.lives
         for k, (x, y, colour, body) in enumerate(world.orb_cache[: self.state_slots]):
             i, (vx, vy) = BASKET_FEATURES + ORB_FEATURES * k, body.velocity
             v[i: i + ORB_FEATURES] = (2 * x / world.width - 1, 2 * y / world.height - 1,
                                       vx / ORB_VELOCITY_SCALE, vy / ORB_VELOCITY_SCALE,
-                                      1.0 if colour == self.goal else -1.0, 1.0)
+                                      1.0 if colour == goal else -1.0, 1.0)
         return np.clip(v, -1.0, 1.0, out=v)
 
     def _info(self, score: int) -> dict[str, Any]:
