@@ -3,7 +3,9 @@
 * ``compose_cfg(overrides, run_dir=None)`` -- the project's Hydra config (``orbcatch.config.compose``),
   with ``run_dir`` set when given (``train(cfg)`` then writes there);
 * ``tiny_cartpole`` -- overrides for a 600-step run of the tuned CartPole DQN (``experiment=cartpole_dqn``)
-  with evaluations and checkpoints at steps 300 and 600: seconds on one thread.
+  with evaluations and checkpoints at steps 300 and 600: seconds on one thread;
+* ``tensorboard(run_dir)`` -- the run's ``tb/`` events, every scalar, histogram and image kept;
+  ``scalars(run_dir, tag)`` -- one scalar's ``[(step, value), ...]``.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 import pytest
 from omegaconf import DictConfig, open_dict
@@ -44,3 +47,23 @@ def compose_cfg() -> Callable[..., DictConfig]:
 def tiny_cartpole() -> list[str]:
     """A fresh list each test (tests append to it)."""
     return list(TINY_CARTPOLE)
+
+
+def _tensorboard(run_dir: str | Path) -> Any:
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    acc = EventAccumulator(str(Path(run_dir) / "tb"), size_guidance={"scalars": 0, "histograms": 0, "images": 0})
+    acc.Reload()
+    return acc
+
+
+@pytest.fixture(scope="session")
+def tensorboard() -> Callable[[str | Path], Any]:
+    """``tensorboard(run_dir)``: an ``EventAccumulator`` over ``<run_dir>/tb``, loaded."""
+    return _tensorboard
+
+
+@pytest.fixture(scope="session")
+def scalars() -> Callable[[str | Path, str], list[tuple[int, float]]]:
+    """``scalars(run_dir, tag)``: the logged ``(step, value)`` pairs of one scalar tag."""
+    return lambda run_dir, tag: [(e.step, e.value) for e in _tensorboard(run_dir).Scalars(tag)]

@@ -7,7 +7,6 @@ import json
 
 import numpy as np
 import pytest
-from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from examples.student.exploration import Boltzmann
 from examples.student.reward import closer_to_the_orb, target_orb_x
@@ -22,12 +21,6 @@ BUDGET = ["total_steps=300", "agent.learning_starts=100", "agent.buffer_size=500
 STATE_LEVEL1 = ["env=level1", "env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "reward=sparse"]
 PIXELS_42 = ["env=level1", "env.kwargs.obs_size=[42,42]", "preprocess=gray64_stack4", "preprocess.resize=null"]
 CARTPOLE = ["experiment=cartpole_dqn", "agent.train_freq=4", "agent.gradient_steps=1", *BUDGET]
-
-
-def scalars(run_dir, tag: str) -> list[tuple[int, float]]:
-    acc = EventAccumulator(str(run_dir / "tb"), size_guidance={"scalars": 0, "histograms": 0, "images": 0})
-    acc.Reload()
-    return [(e.step, e.value) for e in acc.Scalars(tag)]
 
 
 # --- 1. reward function ------------------------------------------------------------------
@@ -45,7 +38,7 @@ def test_the_reward_function_gets_the_transition_and_its_value_is_the_reward():
     assert seen >= 20  # the orb is in the air on most steps, so the bonus is really paid
 
 
-def test_a_students_reward_is_what_the_agent_learns_from(tmp_path, compose_cfg):
+def test_a_students_reward_is_what_the_agent_learns_from(tmp_path, compose_cfg, scalars):
     train(compose_cfg(STATE_LEVEL1 + BUDGET + ["reward.fn._target_=examples.student.reward.closer_to_the_orb"],
                       tmp_path))
     returns = dict(scalars(tmp_path, "charts/episodic_return"))
@@ -56,7 +49,7 @@ def test_a_students_reward_is_what_the_agent_learns_from(tmp_path, compose_cfg):
 
 
 # --- 2. preprocessing wrapper -------------------------------------------------------------
-def test_a_students_wrapper_changes_what_the_network_sees(tmp_path, compose_cfg):
+def test_a_students_wrapper_changes_what_the_network_sees(tmp_path, compose_cfg, tensorboard):
     overrides = PIXELS_42 + BUDGET + ["agent.train_freq=1", "agent.batch_size=16",
                                       "preprocess.wrappers.student._target_=examples.student.wrapper.MotionChannel"]
     train(compose_cfg(overrides, tmp_path))
@@ -66,8 +59,7 @@ def test_a_students_wrapper_changes_what_the_network_sees(tmp_path, compose_cfg)
 
     grid = imageio.imread(tmp_path / "frame_stack.png")
     assert grid.shape == (42, 5 * 42 + 4 * 2)  # five panels, 2-pixel gaps
-    acc = EventAccumulator(str(tmp_path / "tb"), size_guidance={"histograms": 0, "images": 0})
-    acc.Reload()
+    acc = tensorboard(tmp_path)
     assert {"hist/q_values", "hist/td_errors", "hist/grad_norms"} <= set(acc.Tags()["histograms"])
     assert "debug/frame_stack" in acc.Tags()["images"]
     q = acc.Histograms("hist/q_values")[0].histogram_value
@@ -94,7 +86,7 @@ def test_the_default_epsilon_greedy_as_a_plugin_reproduces_the_builtin_run(tmp_p
             == json.loads((tmp_path / "plugin" / "eval.json").read_text())["scores"])
 
 
-def test_a_students_boltzmann_policy_drives_the_actions(tmp_path, compose_cfg):
+def test_a_students_boltzmann_policy_drives_the_actions(tmp_path, compose_cfg, scalars):
     hot = ["exploration=boltzmann", "exploration.temperature=1000", "exploration.final_temperature=1000"]
     train(compose_cfg(CARTPOLE + hot, tmp_path))
     epsilons = [v for _, v in scalars(tmp_path, "charts/epsilon")]

@@ -57,7 +57,7 @@ def test_same_networks_as_ours_and_replay_bytes_beside_ours(compose_cfg):
     assert ours <= 1.1 * 84 * 84 < 2 * 4 * 84 * 84 <= replay_bytes_per_transition(model)
 
 
-def test_tiny_sb3_run_writes_the_standard_run_directory(tmp_path, compose_cfg, tiny_cartpole):
+def test_tiny_sb3_run_writes_the_standard_run_directory(tmp_path, compose_cfg, tiny_cartpole, tensorboard):
     overrides = [o for o in tiny_cartpole if not o.startswith(("agent.", "experiment="))]
     score = train(compose_cfg(["experiment=cartpole_sb3_dqn", *overrides, "total_steps=400", "agent.learning_starts=100",
                                "agent.train_freq=2", "agent.gradient_steps=1", "agent.buffer_size=1000",
@@ -66,12 +66,8 @@ def test_tiny_sb3_run_writes_the_standard_run_directory(tmp_path, compose_cfg, t
     assert score == result["return_mean"] and result["env_steps"] == 400  # the budget, not a rollout more
     assert [h["step"] for h in result["history"]] == [200, 400] and result["updates"] == 149  # steps 102, 104, ..., 398
     assert (tmp_path / "checkpoints" / "last.pt").is_file() and (tmp_path / "checkpoints" / "best.pt").is_file()
-    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
-
-    acc = EventAccumulator(str(tmp_path / "tb"), size_guidance={"scalars": 0})
-    acc.Reload()
     assert {"charts/episodic_return", "charts/episodic_game_score", "losses/td_loss", "eval/return_mean"} \
-        <= set(acc.Tags()["scalars"])
+        <= set(tensorboard(tmp_path).Tags()["scalars"])
     agent, cfg = load_agent(load_checkpoint(tmp_path), torch.device("cpu"))
     assert isinstance(agent, SB3Agent) and cfg.agent.name == "sb3_dqn"
     assert agent.act(np.zeros((2, 4), np.float32), 0.0).shape == (2,)

@@ -59,7 +59,7 @@ def test_unknown_group_value_is_refused(compose_cfg):
         compose_cfg(["env=level9"])
 
 
-def test_tiny_run_writes_a_complete_run_directory(tmp_path, compose_cfg, tiny_cartpole):
+def test_tiny_run_writes_a_complete_run_directory(tmp_path, compose_cfg, tiny_cartpole, tensorboard):
     score = train(compose_cfg(tiny_cartpole + ["eval.video=true"], tmp_path))
     result = json.loads((tmp_path / "eval.json").read_text())
     assert score == result["return_mean"]
@@ -71,11 +71,7 @@ def test_tiny_run_writes_a_complete_run_directory(tmp_path, compose_cfg, tiny_ca
     assert (tmp_path / "eval.gif").stat().st_size > 1000
     events = list((tmp_path / "tb").glob("events.out.tfevents.*"))
     assert events
-    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
-
-    acc = EventAccumulator(str(tmp_path / "tb"), size_guidance={"scalars": 0, "images": 0})
-    acc.Reload()
-    tags = acc.Tags()
+    tags = tensorboard(tmp_path).Tags()
     assert {"charts/episodic_game_score", "charts/episodic_length", "losses/td_loss", "eval/return_mean"} <= set(tags["scalars"])
     assert "eval/video" in tags["images"]
 
