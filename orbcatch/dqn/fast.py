@@ -1,7 +1,7 @@
 """The speed path of DQN: the textbook update of ``agent.py``, computed faster, same numbers.
 
 Three tricks, each measured in docs/benchmark.md and each tested against the textbook update
-(tests/test_fast_dqn.py: equal parameters after N updates):
+(tests/test_textbook_dqn.py and tests/test_flat_params.py: equal parameters after N updates):
 
 1. **One flat theta** (``flat_params.py``): every parameter is a view of one vector, so
    zeroing, gradient clipping and Adam's step are one tensor op each (fused Adam) instead of
