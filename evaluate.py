@@ -18,7 +18,7 @@ from orbcatch.tools.evaluate import evaluate_checkpoint
 def main(cfg: DictConfig) -> float:
     try:
         return evaluate_checkpoint(cfg)["return_mean"]
-    except Exception as err:
+    except (Exception, KeyboardInterrupt) as err:
         sys.exit(report(err))
 
 

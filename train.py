@@ -22,7 +22,7 @@ from orbcatch.training import in_multirun, train
 def main(cfg: DictConfig) -> float:
     try:
         return train(cfg)
-    except Exception as err:
+    except (Exception, KeyboardInterrupt) as err:
         if in_multirun():  # let the launcher record this job as failed; the others go on
             raise
         sys.exit(report(err))

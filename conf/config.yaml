@@ -23,6 +23,7 @@ keep_heap: true           # glibc malloc keeps freed memory: ~8% faster pixel tr
 progress: true            # live progress bar (step, SPS, game score, epsilon)
 preset: {name: null, requires: {}}   # set by experiment presets: the keys they are meant for
 skip_finished: true       # a run dir that already holds eval.json is not trained again (sweep resume)
+trusted_targets: []       # _target_s outside orbcatch.*/examples.* that a checkpoint's config may build (resume=)
 
 # The assignment's plug-in slots (docs/assignment.md): one `_target_` override each.
 reward:
@@ -40,7 +41,7 @@ eval:
 
 checkpoint:
   every_steps: 20000      # periodic checkpoints (last.pt); best.pt follows the eval score
-  save_replay: false      # also save the replay memory (large) for an exact resume
+  save_replay: false      # also save the replay memory (large) for an exact resume (NFQ always keeps its D)
 
 hydra:
   run:

@@ -8,6 +8,7 @@ video: true
 device: auto
 env_set: []            # env changes for evaluation only, e.g. [kwargs.level.show_goal_cue=false]
 out: null               # output folder (default: the checkpoint's run directory)
+trusted_targets: []     # _target_s outside orbcatch.*/examples.* the checkpoint may build, e.g. [my_net.MyNet]
 
 hydra:
   run:

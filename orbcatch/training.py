@@ -1,7 +1,9 @@
 """``train(cfg)``: the typed, testable entry point behind ``train.py`` (lightning-hydra style).
 
-checks -> run context -> ``registry.lookup(cfg.agent.family).train(ctx)`` -> the final score,
-which ``train.py`` returns so that the Optuna sweeper can optimise it.
+checks (all of them, before any file is written) -> the run dir's lock -> run context ->
+``registry.lookup(cfg.agent.family).train(ctx)`` -> the final score, which ``train.py`` returns
+so that the Optuna sweeper can optimise it.  SIGTERM/SIGINT during the run: ``last.pt`` at the
+next step boundary, then ``RunStopped`` (exit 143/130); ``resume=<run dir>`` goes on.
 """
 
 from __future__ import annotations
@@ -10,24 +12,31 @@ import json
 import logging
 from datetime import datetime
 from pathlib import Path
+from typing import Any
 
 from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 
-from orbcatch.config.checks import check_common
-from orbcatch.errors import ConfigError, OrbCatchError
+from orbcatch.config.checks import check_common, user_targets
+from orbcatch.errors import ConfigError, OrbCatchError, RunStopped
 from orbcatch.experiment.checkpoint import load_checkpoint
 from orbcatch.experiment.context import RunContext, TrainingDiverged
 from orbcatch.experiment.curriculum import Curriculum
 from orbcatch.experiment.process import configure_process
+from orbcatch.experiment.rundir import RunDirLock
 from orbcatch.experiment.seeding import resolve_device, seed_everything
+from orbcatch.experiment.stop import StopFlag, stop_on_signals
 from orbcatch.registry import lookup
 
 log = logging.getLogger("orbcatch")
 
 # the errors a user made and can fix: train.py prints their one line (anything else keeps its traceback)
 USER_ERRORS = (OrbCatchError,)
+# what a resume may change (the run stays the same run); everything else is its identity
+RESUME_MAY_CHANGE = ("total_steps", "progress", "device", "torch_threads", "eval", "checkpoint", "resume",
+                     "run_dir", "skip_finished", "trusted_targets", "keep_heap", "hydra")
+IDENTITY = ("env", "model", "agent", "preprocess", "reward", "exploration", "seed", "num_envs", "curriculum")
 
 
 def current_run_dir(cfg: DictConfig) -> Path:
@@ -48,53 +57,124 @@ def finished_result(run_dir: Path) -> dict | None:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
-def _command_line_keys() -> set[str]:
+def _command_line_keys() -> list[str] | None:
+    """The keys of the command line's overrides (None outside ``@hydra.main``)."""
     if not HydraConfig.initialized():
-        return set()
-    return {o.split("=", 1)[0].lstrip("+~") for o in HydraConfig.get().overrides.task}
+        return None
+    return [o.split("=", 1)[0].lstrip("+~") for o in HydraConfig.get().overrides.task]
+
+
+def _plain(node: Any) -> Any:
+    return OmegaConf.to_container(node, resolve=True) if OmegaConf.is_config(node) else node
+
+
+def _may_change(key: str) -> bool:
+    return key.split(".", 1)[0] in RESUME_MAY_CHANGE
+
+
+def identity_changes(cfg: DictConfig, saved: DictConfig, keys: list[str] | None) -> list[str]:
+    """The overrides that would make ``resume=`` a different run (env, model, agent, ...).
+    ``keys``: the command line's; None (``train(cfg)`` from Python): the identity sections of ``cfg``."""
+    def differs(key: str) -> bool:
+        return _plain(OmegaConf.select(cfg, key)) != _plain(OmegaConf.select(saved, key))
+
+    if keys is None:
+        return [key for key in IDENTITY if key in cfg and differs(key)]
+    changed = []
+    for key in keys:
+        if _may_change(key):
+            continue
+        if key.split(".", 1)[0] in cfg:
+            if differs(key):
+                changed.append(key)
+        elif any(differs(section) for section in IDENTITY if section in cfg):  # experiment=, say
+            changed.append(key)
+    return changed
 
 
 def resume_config(cfg: DictConfig) -> tuple[DictConfig, Path, dict]:
-    """The checkpoint's own config (the same run), with total_steps / progress / device from
-    the command line, so ``resume=<dir> total_steps=200000`` extends a run."""
-    state = load_checkpoint(cfg.resume)
+    """The checkpoint's own config (the same run), with total_steps, eval.*, checkpoint.*,
+    device, torch_threads from the command line, so ``resume=<dir> total_steps=200000`` extends
+    a run; an override of the run's identity is refused, naming it."""
+    state = load_checkpoint(cfg.resume, trusted=user_targets(cfg))
     saved = OmegaConf.create(state["config"])
-    given = _command_line_keys() or {"total_steps"}
+    keys = _command_line_keys()
+    changed = identity_changes(cfg, saved, keys)
+    if changed:
+        raise ConfigError(f"resume= continues the same run, but {changed} would change what it is; allowed: "
+                          f"total_steps, eval.*, checkpoint.*, device, torch_threads, progress (or a new run "
+                          "without resume=)")
+    applied = [k for k in keys if _may_change(k) and k.split(".", 1)[0] not in ("resume", "hydra")] if keys is not None \
+        else [k for k in ("total_steps", "eval", "checkpoint", "device", "torch_threads")
+              if _plain(cfg.get(k)) != _plain(saved.get(k))]
     with open_dict(saved):
-        for key in ("total_steps", "progress", "device", "torch_threads"):
-            if key in given or key == "progress":
-                saved[key] = cfg[key]
+        for key in applied:
+            OmegaConf.update(saved, key, _plain(OmegaConf.select(cfg, key)), merge=False, force_add=True)
+        saved.progress = cfg.progress
         saved.resume = None
-    if state["global_step"] >= saved.total_steps:
-        raise ConfigError(f"the checkpoint is at step {state['global_step']} and total_steps = "
-                          f"{saved.total_steps}; allowed: total_steps > {state['global_step']} to continue")
+    if applied:
+        log.info("resume: changed %s", {k: _plain(OmegaConf.select(saved, k)) for k in applied})
+    step, phase = int(state["global_step"]), state.get("phase", "training")
+    if step >= saved.total_steps and not (phase == "trained" and step == saved.total_steps):
+        raise ConfigError(f"the checkpoint is at step {step} and total_steps = {saved.total_steps} "
+                          f"(the run {'finished' if phase == 'evaluated' else 'is there'}); allowed: total_steps > "
+                          f"{step} to continue")
+    if phase == "trained" and step == saved.total_steps:
+        log.info("resume: trained to step %d, not yet evaluated: running the final evaluation", step)
     return saved, Path(state["path"]).parent.parent, state
+
+
+def prepare(cfg: DictConfig) -> tuple[DictConfig, Path, dict | None, Any]:
+    """Every check that needs no env step: the common keys, the family's own, the device."""
+    check_common(cfg)
+    spec = lookup(cfg.agent.get("family"))
+    run_dir, state = current_run_dir(cfg), None
+    if cfg.get("resume"):
+        if spec.run is not None:
+            raise ConfigError(f"resume = {cfg.resume!r}, but agent.family = {cfg.agent.family!r} keeps no checkpoints "
+                              "(a tabular run takes seconds); allowed: resume=null")
+        cfg, run_dir, state = resume_config(cfg)
+        check_common(cfg)
+        spec = lookup(cfg.agent.get("family"))  # the checkpoint's own family (an SB3 run resumes as SB3)
+    resolve_device(cfg.device)
+    if spec.check is not None:
+        spec.check(cfg)
+    return cfg, run_dir, state, spec
 
 
 def train(cfg: DictConfig) -> float:
     """Train the configured agent; returns the final evaluation's mean game score (or return)."""
-    spec = lookup(cfg.agent.get("family"))
-    if spec.run is not None:  # a family with its own run directory (the tabular solvers)
-        return float(spec.run(cfg, current_run_dir(cfg))["return_mean"])
-    run_dir, state = current_run_dir(cfg), None
-    done = finished_result(run_dir) if cfg.get("skip_finished", True) else None
-    if done is not None:
-        log.info("%s already holds eval.json: skipped (skip_finished=false to train again)", run_dir)
-        return float(done["return_mean"])
     if in_multirun() and not cfg.get("torch_threads"):
         with open_dict(cfg):  # parallel jobs: one thread each, no oversubscription
             cfg.torch_threads = 1
-    if cfg.get("resume"):
-        cfg, run_dir, state = resume_config(cfg)
-    check_common(cfg)
+    if (not cfg.get("resume") and in_multirun() and cfg.get("skip_finished", True)
+            and (current_run_dir(cfg) / "checkpoints" / "last.pt").is_file()
+            and finished_result(current_run_dir(cfg)) is None):
+        with open_dict(cfg):  # a requeued (preempted) sweep job: on from its own last.pt
+            cfg.resume = str(current_run_dir(cfg))
+        log.info("%s holds last.pt and no eval.json: resuming it", current_run_dir(cfg))
+    cfg, run_dir, state, spec = prepare(cfg)
+    if spec.run is not None:  # a family with its own run directory (the tabular solvers)
+        return float(spec.run(cfg, run_dir)["return_mean"])
+    done = finished_result(run_dir) if cfg.get("skip_finished", True) and state is None else None
+    if done is not None:
+        log.info("%s already holds eval.json: skipped (skip_finished=false to train again)", run_dir)
+        return float(done["return_mean"])
     device = resolve_device(cfg.device)
-    if spec.check is not None:
-        spec.check(cfg)
     hooks = [Curriculum(cfg)] if cfg.get("curriculum") else []
-    seed_everything(cfg.seed)
-    configure_process(cfg)
-    result = spec.train(RunContext(cfg, run_dir, device, state, hooks))
+    lock = RunDirLock(run_dir).acquire()  # one run per directory; stale .tmp files removed
+    ctx = None
+    try:
+        with stop_on_signals(StopFlag()) as stop:
+            seed_everything(cfg.seed)
+            configure_process(cfg)
+            ctx = RunContext(cfg, run_dir, device, state, hooks, stop)
+            result = spec.train(ctx)
+    finally:
+        if ctx is not None:
+            ctx.close()
+        lock.release()
     return float(result["return_mean"])
 
 
-__all__ = ["USER_ERRORS", "TrainingDiverged", "train"]
+__all__ = ["USER_ERRORS", "RunStopped", "TrainingDiverged", "train"]

@@ -38,10 +38,11 @@ def test_a_toy_agent_registered_by_its_dotted_path_trains_through_train_py(tmp_p
     assert sum(result["pulls"]) == 400  # the toy loop ran every step
     assert [h["step"] for h in result["history"]] == [200, 400]
     assert (run_dir / "tb").is_dir() and (run_dir / "checkpoints" / "last.pt").is_file()
-    agent, cfg = load_agent(load_checkpoint(run_dir), torch.device("cpu"))  # and back, through the registry
+    # and back, through the registry: an agent outside orbcatch.* is built only when the user trusts it
+    agent, cfg = load_agent(load_checkpoint(run_dir, trusted=[TOY]), torch.device("cpu"))
     assert sum(agent.count) == 400 and cfg.agent.family == TOY
     evaluated = subprocess.run([sys.executable, "evaluate.py", f"checkpoint={run_dir}", "which=last",
-                                "episodes=2", "video=false"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+                                "episodes=2", "video=false", f"trusted_targets=[{TOY}]"], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert evaluated.returncode == 0, evaluated.stderr[-2000:]
     assert json.loads((run_dir / "eval_last.json").read_text())["episodes"] == 2
 

@@ -150,7 +150,8 @@ def test_a_loss_that_explodes_stops_the_run_and_keeps_the_last_good_checkpoint(t
                                  "agent.learning_starts=400", "checkpoint.every_steps=200", "agent.max_grad_norm=null"]
     with pytest.raises(TrainingDiverged, match="the TD loss became"):
         train(compose_cfg(overrides, tmp_path))
-    assert load_checkpoint(tmp_path)["global_step"] == 400  # saved before the first update
+    trusted = ["tests.plugins.broken_nets.ExplodingQNetwork"]  # not orbcatch's: a checkpoint names it
+    assert load_checkpoint(tmp_path, trusted=trusted)["global_step"] == 400  # saved before the first update
     assert not (tmp_path / "eval.json").exists()
 
 

@@ -135,25 +135,62 @@ class SB3Agent:
             return float(sum(((a - b) ** 2).sum() for a, b in zip(self.model.q_net.parameters(),
                                                                     self.model.q_net_target.parameters())) ** 0.5)
 
+    COUNTERS = ("num_timesteps", "_n_updates", "_n_calls", "_episode_num", "exploration_rate",
+                "_current_progress_remaining")
+
     def state_dict(self) -> dict[str, Any]:
-        return {"policy": self.model.policy.state_dict(), "n_updates": int(self.model._n_updates),
+        """SB3's own state, as plain data: the policy (q_net, q_net_target), its optimiser, the
+        counters its schedules read, and the action space's sampling stream."""
+        m = self.model
+        return {"policy": m.policy.state_dict(), "optimizer": m.policy.optimizer.state_dict(),
+                "n_updates": int(m._n_updates), "counters": {k: getattr(m, k) for k in self.COUNTERS},
+                "action_space_rng": m.action_space.np_random.bit_generator.state,
                 "rng": self.rng.bit_generator.state}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
-        self.model.policy.load_state_dict(state["policy"])
-        self.model._n_updates = int(state["n_updates"])
+        m = self.model
+        m.policy.load_state_dict(state["policy"])
+        m._n_updates = int(state["n_updates"])
+        if "optimizer" in state:
+            m.policy.optimizer.load_state_dict(state["optimizer"])
+        for key, value in (state.get("counters") or {}).items():
+            setattr(m, key, value)
+        if "action_space_rng" in state:
+            m.action_space.np_random.bit_generator.state = state["action_space_rng"]
         self.rng.bit_generator.state = state["rng"]
 
 
-def run_callback(ctx: RunContext, agent: SB3Agent, step0: int):
+class SB3Replay:
+    """SB3's replay buffer as a memory of the run context (saved with checkpoint.save_replay)."""
+
+    ARRAYS = ("observations", "next_observations", "actions", "rewards", "dones", "timeouts")
+
+    def __init__(self, model: Any) -> None:
+        self.buffer = model.replay_buffer
+
+    def state_dict(self) -> dict[str, Any]:
+        rb = self.buffer
+        n = rb.buffer_size if rb.full else rb.pos
+        return {"pos": int(rb.pos), "full": bool(rb.full),
+                **{k: getattr(rb, k)[:n] for k in self.ARRAYS if getattr(rb, k, None) is not None}}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        rb = self.buffer
+        for key in self.ARRAYS:
+            if key in state and getattr(rb, key, None) is not None:
+                getattr(rb, key)[: len(state[key])] = state[key]
+        rb.pos, rb.full = int(state["pos"]), bool(state["full"])
+
+
+def run_callback(ctx: RunContext, agent: SB3Agent, step0: int, replay: SB3Replay):
     class RunCallback(BaseCallback):
         """Every env step: episodes -> ctx.log_episodes; losses; progress; ctx.maybe_evaluate."""
 
         def _on_training_start(self) -> None:
-            self.start_time, self.next_log = time.perf_counter(), 100
+            self.start_time, self.next_log = time.perf_counter(), 100 * (self.model._n_updates // 100 + 1)
 
         def _on_step(self) -> bool:
-            step = step0 + self.num_timesteps
+            step = self.num_timesteps  # SB3 counts on from the resumed step (reset_num_timesteps=False)
             ended = [info for info, done in zip(self.locals["infos"], self.locals["dones"]) if done]
             if ended:
                 ctx.log_episodes(*as_final_info(ended), step)
@@ -163,9 +200,10 @@ def run_callback(ctx: RunContext, agent: SB3Agent, step0: int):
                 if loss is not None:
                     ctx.logger.scalar("losses/td_loss", loss, step)
                 ctx.logger.scalars({"losses/target_lag": agent.target_lag(), "charts/SPS": ctx.sps}, step)
-            sps = self.num_timesteps / max(time.perf_counter() - self.start_time, 1e-9)
+            sps = (self.num_timesteps - step0) / max(time.perf_counter() - self.start_time, 1e-9)
             ctx.tick(step, epsilon=self.model.exploration_rate, sps=sps)
-            ctx.maybe_evaluate(agent, step)
+            ctx.maybe_evaluate(agent, step, replay, self.model.env, self.locals["new_obs"],
+                               episode_starts=self.locals["dones"].tolist())
             return step < ctx.cfg.total_steps  # SB3 would finish its train_freq rollout: stop at the budget
 
     return RunCallback()
@@ -182,16 +220,19 @@ def train_sb3_dqn(ctx: RunContext) -> dict[str, Any]:
     cfg = ctx.cfg
     venv = DummyVecEnv([ctx.env_factory for _ in range(int(cfg.num_envs))])
     model = build_model(cfg, venv, ctx.device)
-    agent = SB3Agent(model, cfg.seed)
+    agent, replay = SB3Agent(model, cfg.seed), SB3Replay(model)
     ctx.log_start(model.q_net)
-    step0 = ctx.restore(agent)
-    if step0:
-        log.warning("sb3_dqn resumes the network at step %d, with an empty replay buffer", step0)
-    model.learn(total_timesteps=int(cfg.total_steps) - step0, callback=run_callback(ctx, agent, step0),
-                log_interval=None)
-    step = step0 + int(model.num_timesteps)
+    step0 = ctx.restore(agent, replay)  # SB3's policy, optimiser, counters (and its buffer, if saved)
+    if step0 and (ctx.resume_state or {}).get("envs"):  # the episodes it was in
+        model._last_obs = ctx.restore_envs(venv, None)
+        saved = ctx.resume_state.get("loop") or {}
+        model._last_episode_starts = np.asarray(saved.get("episode_starts", [False] * int(cfg.num_envs)))
+    if step0 < int(cfg.total_steps):
+        model.learn(total_timesteps=int(cfg.total_steps) - step0, callback=run_callback(ctx, agent, step0, replay),
+                    log_interval=None, reset_num_timesteps=not step0)
+    step = int(model.num_timesteps)
     venv.close()
-    return ctx.finish(agent, step, None, extra={"updates": int(model._n_updates),
+    return ctx.finish(agent, step, replay, extra={"updates": int(model._n_updates),
                                                 "replay_bytes_per_transition": replay_bytes_per_transition(model)})
 
 

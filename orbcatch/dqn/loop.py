@@ -35,10 +35,11 @@ def train_dqn(ctx: RunContext) -> dict[str, Any]:
     memory = replay_memory(cfg, obs_space, n_envs)
     ctx.log_start(agent.q_network, memory)
     global_step = ctx.restore(agent, memory)
-    obs, _ = envs.reset(seed=cfg.seed + global_step)
+    obs = ctx.restore_envs(envs, envs.reset(seed=cfg.seed + global_step)[0])  # mid-episode, where saved
     exploration_steps = int(a.exploration_fraction * total_steps)
-    next_update = max(a.learning_starts, global_step) + a.train_freq
-    next_sync = global_step + a.target_update_interval
+    cadence = ctx.loop_state({"next_update": max(a.learning_starts, global_step) + a.train_freq,
+                              "next_sync": global_step + a.target_update_interval})  # as saved, when exact
+    next_update, next_sync = cadence["next_update"], cadence["next_sync"]
     start_step, start_time, last, next_log = global_step, time.perf_counter(), {}, agent.updates + 100
 
     while global_step < total_steps:
@@ -79,11 +80,11 @@ def train_dqn(ctx: RunContext) -> dict[str, Any]:
             ctx.log_learner(last, agent, global_step, batch.obs)
         sps = (global_step - start_step) / max(time.perf_counter() - start_time, 1e-9)
         ctx.tick(global_step, epsilon=epsilon, sps=sps)
-        ctx.maybe_evaluate(agent, global_step, memory)
+        ctx.maybe_evaluate(agent, global_step, memory, envs, obs, next_update=next_update, next_sync=next_sync)
         if ctx.env_version != env_version:  # a hook changed the env (the curriculum's next level)
             memory.end_episodes(obs)  # the level changes under the agent: a truncation
             envs.close()
             envs, env_version = vector_env(ctx.env_factory, n_envs), ctx.env_version
             obs, _ = envs.reset(seed=cfg.seed + global_step)
     envs.close()
-    return ctx.finish(agent, global_step, memory)
+    return ctx.finish(agent, global_step, memory, loop={"next_update": next_update, "next_sync": next_sync})

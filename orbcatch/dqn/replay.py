@@ -38,6 +38,15 @@ class ReplayBatch(NamedTuple):
     weights: np.ndarray  # (batch,) float32: importance weights (1 without prioritized replay)
     indices: np.ndarray  # (batch,) flat slot indices, for update_priorities
 
+    def split(self, n: int) -> list[ReplayBatch]:
+        """``n`` equal minibatches, in order (views, no copies)."""
+        return [self.minibatch(k, n) for k in range(n)]
+
+    def minibatch(self, k: int, n: int) -> ReplayBatch:
+        """The k-th of ``n`` equal minibatches (views)."""
+        size = len(self.actions) // n
+        return ReplayBatch(*(x[k * size:(k + 1) * size] for x in self))
+
 
 def bytes_needed(capacity: int, obs_shape: tuple[int, ...], obs_dtype, frame_stack: int = 1,
                  prioritized: bool = False) -> int:
@@ -173,18 +182,6 @@ class ReplayMemory:
             weights = (w / w.max()).astype(np.float32)
         return self._gather(rows, cols, weights)
 
-    def sample_many(self, n: int, batch_size: int) -> ReplayBatch:
-        """``n`` uniform minibatches as one batch of ``n * batch_size``: the same draws as ``n``
-        calls of ``sample(batch_size)``, gathered at once (the speed path's burst, dqn/fast.py)."""
-        if self.tree is not None:
-            raise ValueError("sample_many is for uniform replay; prioritized replay samples one minibatch at a time")
-        if not self.sampleable.any():
-            raise ValueError("replay memory holds no sampleable transition yet; "
-                             "allowed: sample after agent.learning_starts steps")
-        draws = [self._uniform(batch_size) for _ in range(n)]
-        rows, cols = np.concatenate([r for r, _ in draws]), np.concatenate([c for _, c in draws])
-        return self._gather(rows, cols, np.ones(n * batch_size, dtype=np.float32))
-
     def _uniform(self, batch_size: int) -> tuple[np.ndarray, np.ndarray]:
         filled = np.minimum(self.written, self.cap)
         rows = np.empty(batch_size, dtype=np.int64)
@@ -243,6 +240,7 @@ class ReplayMemory:
     def state_dict(self) -> dict:
         state = {name: getattr(self, name) for name in self._ARRAYS}
         state["max_priority"] = self.max_priority
+        state["rng"] = self.rng.bit_generator.state  # the sampling stream: a resume draws the same minibatches
         if self.tree is not None:
             state["tree"] = self.tree.nodes
         return state
@@ -251,5 +249,7 @@ class ReplayMemory:
         for name in self._ARRAYS:
             getattr(self, name)[...] = state[name]
         self.max_priority = float(state["max_priority"])
+        if "rng" in state:
+            self.rng.bit_generator.state = state["rng"]
         if self.tree is not None:
             self.tree.nodes[...] = state["tree"]

@@ -3,6 +3,13 @@
 ``<run dir>/`` holds ``.hydra/`` (the resolved config), ``tb/`` (TensorBoard events),
 ``checkpoints/last.pt`` and ``best.pt``, ``eval.gif`` and ``eval.json``.  ``eval.json``
 is written last, atomically, and only by a run that finished: a failed run leaves no result.
+Nothing is written before the loop's ``log_start`` (a run refused by a check leaves no files).
+
+Checkpoints carry a ``phase``: ``training`` (periodic), ``trained`` (written just before the
+final evaluation: a run killed during it resumes straight into the evaluation) and
+``evaluated``.  They also carry the loop's own state (``loop``: the DQN update cadence, say)
+and, where the env's state is plain data (``experiment/envstate.py``), the envs mid-episode,
+so that a resume with the replay memory saved continues the very same run.
 
 A loop uses the context for everything that is not learning: the env factory, logging,
 evaluation on the shared protocol, checkpoints, and ``finish``.  Hooks (the curriculum, a
@@ -26,13 +33,16 @@ import torch
 from omegaconf import DictConfig, OmegaConf
 
 from orbcatch.config.build import env_factory
-from orbcatch.errors import OrbCatchError
-from orbcatch.experiment.checkpoint import save_checkpoint
+from orbcatch.errors import OrbCatchError, RunStopped
+from orbcatch.experiment.checkpoint import save_checkpoint, write_failure
 from orbcatch.experiment.debug import DebugLogger, QValueRecorder, action_names
+from orbcatch.experiment.envstate import restore as restore_env_state
+from orbcatch.experiment.envstate import snapshot
 from orbcatch.experiment.evaluation import evaluate
 from orbcatch.experiment.logger import RunLogger
 from orbcatch.experiment.record import Every, RunRecord
 from orbcatch.experiment.seeding import rng_states, set_rng_states
+from orbcatch.experiment.stop import StopFlag
 from orbcatch.experiment.video import write_video
 
 log = logging.getLogger("orbcatch")
@@ -53,26 +63,44 @@ class Hook(Protocol):
 
 def write_json(data: dict[str, Any], path: Path) -> None:
     tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(data, indent=2))
-    os.replace(tmp, path)
+    try:
+        tmp.write_text(json.dumps(data, indent=2))
+        os.replace(tmp, path)
+    except OSError as err:
+        tmp.unlink(missing_ok=True)
+        raise write_failure(err, path, path.parent / "checkpoints" / "last.pt") from err
 
 
 class RunContext:
     def __init__(self, cfg: DictConfig, run_dir: Path, device: torch.device,
-                 resume_state: dict[str, Any] | None = None, hooks: list[Hook] | None = None) -> None:
+                 resume_state: dict[str, Any] | None = None, hooks: list[Hook] | None = None,
+                 stop: StopFlag | None = None) -> None:
         self.cfg, self.dir, self.device, self.resume_state = cfg, Path(run_dir), device, resume_state
-        self.dir.mkdir(parents=True, exist_ok=True)
+        self.stop = stop or StopFlag()  # training.train's signal handlers set it
+        self.keep_memory = False  # True: the memory is always saved (NFQ's D is all the method has)
+        self.exact = False  # a resume restored the memory too: the loop's saved cadence applies
         self.env_factory: Callable[..., gym.Env] = env_factory(cfg)
         self.env_version = 0  # bumped when a hook changes the env (the curriculum's next level)
-        step0 = resume_state["global_step"] if resume_state else 0
-        self.logger = RunLogger(self.dir, cfg.total_steps, cfg.progress, purge_step=step0 or None)
+        self.step0 = resume_state["global_step"] if resume_state else 0
+        self._logger: RunLogger | None = None
         self.record = RunRecord(resume_state)
-        self.eval_due, self.checkpoint_due = Every(cfg.eval.every_steps, step0), Every(cfg.checkpoint.every_steps, step0)
+        self.eval_due = Every(cfg.eval.every_steps, self.step0)
+        self.checkpoint_due = Every(cfg.checkpoint.every_steps, self.step0)
         self.eval_tags: dict[str, Any] = {}  # added to every history entry, e.g. the curriculum level
         self.hooks = list(hooks or [])
         self.last_tick, self.sps, self.debug = 0.0, 0.0, None
         for hook in self.hooks:
             hook.start(self)
+
+    @property
+    def logger(self) -> RunLogger:
+        """TensorBoard and the progress bar, created (with the run dir's tb/) at first use."""
+        if self._logger is None:
+            try:
+                self._logger = RunLogger(self.dir, self.cfg.total_steps, self.cfg.progress, purge_step=self.step0 or None)
+            except OSError as err:
+                raise write_failure(err, self.dir / "tb", None) from err
+        return self._logger
 
     def set_env(self, cfg: DictConfig, **tags: Any) -> None:
         """A hook's new env (same spaces): loops rebuild their envs when ``env_version`` changes."""
@@ -106,8 +134,28 @@ class RunContext:
         set_rng_states(state["rng_states"])
         if memory is not None and state.get("memory") is not None:
             memory.load_state_dict(state["memory"])
-        log.info("resumed from %s at step %d", state["path"], state["global_step"])
+            self.exact = True
+        self.exact = self.exact or memory is None
+        log.info("resumed from %s at step %d%s", state["path"], state["global_step"],
+                 "" if self.exact else " (no replay memory saved: it starts empty; checkpoint.save_replay=true "
+                 "for an exact resume)")
         return int(state["global_step"])
+
+    def restore_envs(self, envs: Any, obs: Any) -> Any:
+        """A resumed run's envs as they were (mid-episode), where their state was saved; else
+        ``obs`` (new episodes).  Returns the observation to act on."""
+        snap = (self.resume_state or {}).get("envs")
+        if snap is None:
+            if self.resume_state:
+                log.info("the env's state was not saved (not plain data): the resumed run starts new episodes")
+            return obs
+        saved = restore_env_state(envs, snap)
+        return obs if saved is None else saved
+
+    def loop_state(self, defaults: dict[str, Any]) -> dict[str, Any]:
+        """The loop's own counters as the checkpoint saved them (after an exact resume), else ``defaults``."""
+        saved = (self.resume_state or {}).get("loop") or {}
+        return {**defaults, **saved} if self.exact else dict(defaults)
 
     # --- logging ------------------------------------------------------------------------
     def log_episodes(self, final_info: dict[str, Any], mask: np.ndarray, step: int) -> None:
@@ -140,13 +188,18 @@ class RunContext:
         self.logger.progress(step, sps=sps, score=self.record.recent_score(), eps=epsilon)
 
     # --- evaluation and checkpoints -----------------------------------------------------
-    def maybe_evaluate(self, agent: Any, step: int, memory: Any | None = None) -> dict[str, Any] | None:
-        """Evaluate and checkpoint when due; returns the evaluation's result, if one ran."""
+    def maybe_evaluate(self, agent: Any, step: int, memory: Any | None = None, envs: Any | None = None,
+                       obs: Any | None = None, **loop: Any) -> dict[str, Any] | None:
+        """Evaluate and checkpoint when due, and stop (``last.pt``, then ``RunStopped``) when a
+        signal asked for it; ``envs``, ``obs`` and the ``loop`` counters go into the checkpoint."""
         result = None
         if self.eval_due.due(step) and step < self.cfg.total_steps:  # the final evaluation is finish()'s
             result = self.evaluate(agent, step)
-        if self.checkpoint_due.due(step):
-            self.save(agent, step, memory, "last.pt")
+        if self.checkpoint_due.due(step) or self.stop.requested:
+            path = self.save(agent, step, memory, "last.pt", envs=envs, obs=obs, loop=loop)
+            if self.stop.requested:
+                self.close()
+                raise RunStopped(self.stop.signum, step, str(path))
         return result
 
     def evaluate(self, agent: Any, step: int, video: bool = False) -> dict[str, Any]:
@@ -171,21 +224,31 @@ class RunContext:
             hook.after_evaluation(self, result, step)
         return result
 
-    def save(self, agent: Any, step: int, memory: Any | None, name: str) -> Path:
+    def save(self, agent: Any, step: int, memory: Any | None, name: str, phase: str = "training",
+             envs: Any | None = None, obs: Any | None = None, loop: dict[str, Any] | None = None) -> Path:
+        keep = memory is not None and (self.cfg.checkpoint.save_replay or self.keep_memory)
         state = {"agent": agent.state_dict(), "agent_name": self.cfg.agent.name, "global_step": step,
-                 "config": OmegaConf.to_container(self.cfg, resolve=True), "rng_states": rng_states(),
-                 **self.record.state_dict(),
-                 "memory": memory.state_dict() if memory is not None and self.cfg.checkpoint.save_replay else None}
+                 "phase": phase, "config": OmegaConf.to_container(self.cfg, resolve=True), "rng_states": rng_states(),
+                 **self.record.state_dict(), "memory": memory.state_dict() if keep else None,
+                 "loop": dict(loop or {}), "envs": snapshot(envs, obs) if envs is not None else None}
         return save_checkpoint(state, self.dir / "checkpoints" / name)
 
-    def finish(self, agent: Any, step: int, memory: Any | None = None, extra: dict[str, Any] | None = None) -> dict[str, Any]:
-        """Final evaluation (with video), last checkpoint, then eval.json: the run's result."""
+    def close(self) -> None:
+        if self._logger is not None:
+            self._logger.close()
+            self._logger = None
+
+    def finish(self, agent: Any, step: int, memory: Any | None = None, extra: dict[str, Any] | None = None,
+               loop: dict[str, Any] | None = None) -> dict[str, Any]:
+        """``last.pt`` marked "trained" (a kill during the final evaluation resumes into it),
+        the final evaluation (with video), ``last.pt`` again, then eval.json: the run's result."""
+        self.save(agent, step, memory, "last.pt", phase="trained", loop=loop)
         result = self.evaluate(agent, step, video=bool(self.cfg.eval.video))
         frames = result.pop("frames", None)
         if frames:
             write_video(frames[:400], self.dir / "eval.gif", fps=20)
             self.logger.video("eval/video", frames[:400], step, fps=20)
-        self.save(agent, step, memory, "last.pt")
+        self.save(agent, step, memory, "last.pt", phase="evaluated", loop=loop)
         r, wall = self.record, self.record.wall_seconds()
         key = "catch_rate" if self.cfg.env.get("family") == "orbcatch" else "return_mean"
         result.update({"agent": self.cfg.agent.name, "env": self.cfg.env.id, "seed": self.cfg.seed,
@@ -195,6 +258,6 @@ class RunContext:
                        "steps_to_threshold": r.steps_to_threshold(self.cfg.env.get("threshold"), key),
                        "history": r.history, **(extra or {})})
         result.setdefault("catch_rate", None)
-        self.logger.close()
+        self.close()
         write_json(result, self.dir / "eval.json")
         return result

@@ -64,8 +64,12 @@ def train_nfq(ctx: RunContext) -> dict[str, Any]:
     else:
         log.info("NFQ: %s formulation, %d Rprop epochs per fit (%s), %s batch", a.formulation, a.epochs,
                  "warm start" if a.warm_start else "re-initialised", batch)
+    ctx.keep_memory = True  # D is all the method learns from: every checkpoint keeps it
     collector = Collector(ctx, agent, patterns, ctx.restore(agent, patterns))
-    fit_log: list[dict[str, float]] = []
+    if (ctx.resume_state or {}).get("envs"):  # the env as it was: it goes on with its own stream
+        ctx.restore_envs(collector.env, None)
+        collector.seed = None
+    fit_log: list[dict[str, float]] = ctx.loop_state({"fit_log": []})["fit_log"]
     start_step, start_time = collector.step, time.perf_counter()
 
     def fit_and_log(step: int) -> None:
@@ -82,8 +86,9 @@ def train_nfq(ctx: RunContext) -> dict[str, Any]:
     if not a.growing_batch:  # batch mode: all data first (random actions), then the fits
         while collector.step < cfg.total_steps:
             collector.episode(1.0)
-        for _ in range(a.iterations):
+        for _ in range(a.iterations - agent.iterations):  # a resumed run: the fits it has not made
             fit_and_log(collector.step)
+            ctx.maybe_evaluate(agent, collector.step, patterns, collector.env, fit_log=fit_log)
     while collector.step < cfg.total_steps:
         # --- collect: the current Q, epsilon-greedy; at least growth x |D| new patterns ----
         needed, new, episodes = max(1, int(a.growth * len(patterns))), 0, 0
@@ -93,9 +98,9 @@ def train_nfq(ctx: RunContext) -> dict[str, Any]:
             episodes += 1
         # --- fit Q_{k+1} on all of D, then evaluate on the shared protocol -----------------
         fit_and_log(collector.step)
-        ctx.maybe_evaluate(agent, collector.step, patterns)
+        ctx.maybe_evaluate(agent, collector.step, patterns, collector.env, fit_log=fit_log)
     collector.env.close()
     seconds = np.array([f["fit_seconds"] for f in fit_log]) if fit_log else np.zeros(1)
     return ctx.finish(agent, collector.step, patterns, extra={
         "updates": agent.updates, "iterations": agent.iterations, "fit_seconds_total": float(seconds.sum()),
-        "replay_bytes_per_transition": patterns.bytes_per_transition, "fit_log": fit_log})
+        "replay_bytes_per_transition": patterns.bytes_per_transition, "fit_log": fit_log}, loop={"fit_log": fit_log})

@@ -19,7 +19,6 @@ pixels is not the paper's method (the config check refuses it).
 
 from __future__ import annotations
 
-import pickle
 import time
 from typing import Any
 
@@ -43,6 +42,72 @@ def ensemble_mean(forest, x: np.ndarray) -> np.ndarray:
     state costs ~12 ms here (input checks and a joblib dispatch per call), this ~2 ms -- acting
     calls it every env step."""
     return np.mean([tree.predict(x, check_input=False) for tree in forest.estimators_], axis=0)
+
+
+TREE_ARRAYS = ("children_left", "children_right", "feature", "threshold", "value")
+
+
+def forest_arrays(forest: Any) -> list[dict[str, np.ndarray]]:
+    """A fitted forest as plain arrays, one dict per tree (what a checkpoint stores): the
+    children, split feature and threshold of every node and the leaf values -- all that
+    ``predict`` reads."""
+    if isinstance(forest, ArrayForest):
+        return [dict(t.arrays) for t in forest.estimators_]
+    trees = []
+    for est in forest.estimators_:
+        t = est.tree_
+        trees.append({"children_left": np.asarray(t.children_left, dtype=np.int64),
+                      "children_right": np.asarray(t.children_right, dtype=np.int64),
+                      "feature": np.asarray(t.feature, dtype=np.int64),
+                      "threshold": np.asarray(t.threshold, dtype=np.float64),
+                      "value": np.asarray(t.value, dtype=np.float64).reshape(t.node_count)})
+    return trees
+
+
+class ArrayTree:
+    """One regression tree from its arrays: ``predict`` walks all states down at once,
+    ``x[feature] <= threshold`` to the left, as scikit-learn's own tree does."""
+
+    def __init__(self, arrays: dict[str, np.ndarray]) -> None:
+        self.arrays = {k: np.asarray(arrays[k]) for k in TREE_ARRAYS}
+        n = len(self.arrays["children_left"])
+        if any(len(v) != n for v in self.arrays.values()) or n == 0:
+            raise ValueError("tree arrays of different lengths")
+        children = np.concatenate([self.arrays["children_left"], self.arrays["children_right"]])
+        if ((children != -1) & ((children <= 0) | (children >= n))).any():
+            raise ValueError("tree children outside the tree")
+
+        self.lists: tuple[list, ...] | None = None
+
+    def predict(self, x: np.ndarray, check_input: bool = False) -> np.ndarray:  # noqa: ARG002 (sklearn's signature)
+        if len(x) <= 4:  # acting: a walk in plain Python beats numpy's per-call cost
+            if self.lists is None:
+                self.lists = tuple(self.arrays[k].tolist() for k in TREE_ARRAYS)
+            left, right, feature, threshold, value = self.lists
+            out = np.empty(len(x))
+            for i, row in enumerate(np.asarray(x, dtype=np.float64).tolist()):
+                node = 0
+                while left[node] != -1:
+                    node = left[node] if row[feature[node]] <= threshold[node] else right[node]
+                out[i] = value[node]
+            return out
+        a, node = self.arrays, np.zeros(len(x), dtype=np.int64)
+        rows = np.arange(len(x))
+        while True:
+            left = a["children_left"][node]
+            inner = left != -1
+            if not inner.any():
+                return a["value"][node]
+            f = np.maximum(a["feature"][node], 0)
+            go_left = x[rows, f].astype(np.float64) <= a["threshold"][node]
+            node = np.where(inner, np.where(go_left, left, a["children_right"][node]), node)
+
+
+class ArrayForest:
+    """A loaded forest: ``estimators_`` of ``ArrayTree`` (what ``ensemble_mean`` needs)."""
+
+    def __init__(self, trees: list[dict[str, np.ndarray]]) -> None:
+        self.estimators_ = [ArrayTree(t) for t in trees]
 
 
 class TreeFQIAgent:
@@ -105,10 +170,16 @@ class TreeFQIAgent:
         return 0.0  # Q_k is replaced after every fit
 
     def state_dict(self) -> dict[str, Any]:
-        return {"forests": pickle.dumps(self.forests), "rng": self.rng.bit_generator.state,
+        """Plain data only: each tree as its arrays (``forest_arrays``), never a pickle."""
+        forests = None if self.forests is None else [None if f is None else forest_arrays(f) for f in self.forests]
+        return {"forests": forests, "rng": self.rng.bit_generator.state,
                 "iterations": self.iterations, "updates": self.updates}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
-        self.forests = pickle.loads(state["forests"])
+        forests = state["forests"]
+        if isinstance(forests, (bytes, bytearray)):
+            raise ValueError("forests are a pickle (the old format); allowed: arrays (python -m "
+                             "orbcatch.tools.convert_checkpoint converts a file you trust)")
+        self.forests = None if forests is None else [None if f is None else ArrayForest(f) for f in forests]
         self.rng.bit_generator.state = state["rng"]
         self.iterations, self.updates = int(state["iterations"]), int(state["updates"])

@@ -85,6 +85,35 @@ def validate(cfg: Any) -> tuple[str, dict[str, Any], str, dict[str, Any]]:
     return agent, agent_params, world, env_params
 
 
+DP_SWEEPS = ("value_iteration", "policy_iteration", "policy_evaluation", "async_value_iteration",
+             "certainty_equivalence")
+
+
+def states_that_reach_a_terminal(P: np.ndarray, terminal: np.ndarray) -> np.ndarray:
+    """(S,) bool: a terminal state is reachable (under some actions) from the state."""
+    step = P.sum(axis=1) > 0  # (S, S): s' reachable from s in one step by some action
+    reach = terminal.copy()
+    while True:
+        more = reach | step[:, reach].any(axis=1)
+        if (more == reach).all():
+            return reach
+        reach = more
+
+
+def check_convergence(agent: str, gamma: float, world: World) -> None:
+    """gamma = 1 converges only where every state can reach a terminal state (an episodic
+    task); otherwise a DP sweep runs all ``max_sweeps`` and returns no answer."""
+    mdp = getattr(world, "mdp", None)
+    P, terminal = getattr(mdp, "P", None), getattr(mdp, "terminal", None)
+    if agent not in DP_SWEEPS or gamma < 1 or not isinstance(P, np.ndarray) or terminal is None or len(P) > 3000:
+        return
+    stuck = np.flatnonzero(~states_that_reach_a_terminal(P, np.asarray(terminal, bool)))
+    if len(stuck):
+        raise ConfigError(f"agent.gamma = {gamma} with {len(stuck)} state(s) that reach no terminal state (e.g. "
+                          f"{stuck[:5].tolist()}): {agent} cannot converge; allowed: agent.gamma < 1, or a world "
+                          "whose every state can reach a terminal")
+
+
 def evaluate_greedy(world: World, policy: np.ndarray, episodes: int, seed: int) -> dict[str, Any]:
     """The project's one evaluation protocol (``orbcatch.experiment.evaluation``): episodes with seeds seed,
     seed + 1, ... on the world's own (unshaped) reward, acting by the greedy policy table."""
@@ -125,7 +154,6 @@ def run_tabular(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
     """Run one tabular agent on one tabular world; return (and write to ``run_dir/eval.json``) the summary."""
     agent, agent_params, world_name, env_params = validate(cfg)
     run_dir = Path(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
     seed = int(cfg.get("seed", 0) or 0)
     eval_cfg = cfg.get("eval", None) or {}
     eval_episodes = int(eval_cfg.get("episodes", 100))
@@ -137,6 +165,8 @@ def run_tabular(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
         world = WORLDS[world_name](gamma, **env_params)
     except ValueError as err:  # the world the config describes is not an MDP (a row of P, say): one line
         raise ConfigError(str(err)) from err
+    check_convergence(agent, gamma, world)
+    run_dir.mkdir(parents=True, exist_ok=True)  # after every check: a refused run leaves no directory
     start = time.perf_counter()
     solution = AGENTS[agent](world, rng, **agent_params)
     wall = time.perf_counter() - start

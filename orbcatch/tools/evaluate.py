@@ -14,7 +14,8 @@ import yaml
 from omegaconf import DictConfig, OmegaConf
 
 from orbcatch.config.build import env_factory
-from orbcatch.errors import ConfigError
+from orbcatch.config.checks import is_int, is_number, require
+from orbcatch.errors import CheckpointError, ConfigError
 from orbcatch.experiment.checkpoint import load_checkpoint
 from orbcatch.experiment.context import write_json
 from orbcatch.experiment.evaluation import evaluate
@@ -49,11 +50,23 @@ def yaml_value(text: str) -> Any:
     return yaml.safe_load(text)
 
 
+def check_evaluate(cfg: DictConfig) -> None:
+    """evaluate.py's keys, each named, before the checkpoint is even opened."""
+    if OmegaConf.is_missing(cfg, "checkpoint") or not cfg.checkpoint:
+        raise CheckpointError("no checkpoint given; allowed: python evaluate.py checkpoint=<a .pt file or a run "
+                              "directory>")
+    require(is_int(cfg.episodes, 1), "episodes", cfg.episodes, "an integer >= 1")
+    require(is_int(cfg.seed, 0), "seed", cfg.seed, "an integer >= 0")
+    require(is_number(cfg.epsilon, 0, 1), "epsilon", cfg.epsilon, "in [0, 1]")
+    require(cfg.which in ("best", "last"), "which", cfg.which, "best or last")
+    require(isinstance(cfg.video, bool), "video", cfg.video, "true or false")
+    require(isinstance(cfg.device, str), "device", cfg.device, "auto, cpu, cuda, cuda:N")
+
+
 def evaluate_checkpoint(cfg: DictConfig) -> dict[str, Any]:
-    if cfg.episodes < 1:
-        raise ConfigError(f"episodes = {cfg.episodes} is out of range; allowed: an integer >= 1")
-    state = load_checkpoint(cfg.checkpoint, name=f"{cfg.which}.pt")
+    check_evaluate(cfg)
     device = resolve_device(cfg.device)
+    state = load_checkpoint(cfg.checkpoint, name=f"{cfg.which}.pt", trusted=cfg.get("trusted_targets") or ())
     agent, run_cfg = load_agent(state, device)
     act = agent.act
     factory = env_factory(with_env_set(run_cfg, cfg.get("env_set") or []))

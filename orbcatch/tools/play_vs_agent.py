@@ -20,7 +20,7 @@ import torch
 from orbcatch.config.build import env_factory, env_kwargs
 from orbcatch.envs.preprocessing import make_env
 from orbcatch.errors import OrbCatchError
-from orbcatch.experiment.checkpoint import CheckpointError, load_checkpoint
+from orbcatch.experiment.checkpoint import CheckpointError, find_checkpoint, load_checkpoint
 from orbcatch.experiment.evaluation import evaluate
 from orbcatch.registry import load_agent
 from orbcatch.tools.play import POLICIES
@@ -69,14 +69,16 @@ def person_env_factory(cfg: Any, render_mode: str | None):
 
 
 def play_vs_agent(checkpoint: str, episodes: int = 3, seed: int | None = None, player: str = "keyboard",
-                  which: str = "best", report=print) -> list[dict[str, Any]]:
-    """Rows ``{"seed", "you", "agent"}``, one per episode played (fewer if the person quits)."""
+                  which: str = "best", report=print, trusted: tuple[str, ...] = ()) -> list[dict[str, Any]]:
+    """Rows ``{"seed", "you", "agent"}``, one per episode played (fewer if the person quits).
+    ``trusted``: dotted paths outside orbcatch.* the checkpoint's config may build."""
     if player not in PLAYERS:
         raise OrbCatchError(f"unknown player {player!r}; allowed: {list(PLAYERS)}")
     try:
-        state = load_checkpoint(checkpoint, name=f"{which}.pt")
+        find_checkpoint(checkpoint, name=f"{which}.pt")
     except CheckpointError:
-        state = load_checkpoint(checkpoint)  # a run without best.pt: its last checkpoint
+        which = "last"  # a run without best.pt: its last checkpoint
+    state = load_checkpoint(checkpoint, name=f"{which}.pt", trusted=trusted)
     agent_, cfg = load_agent(state, torch.device("cpu"))
     act = agent_.act
     if cfg.env.get("family") != "orbcatch":
@@ -120,9 +122,10 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--seed", type=int, default=None, help="default: the run's eval.seed")
     parser.add_argument("--player", default="keyboard", choices=PLAYERS)
     parser.add_argument("--which", default="best", choices=("best", "last"))
+    parser.add_argument("--trust", nargs="*", default=[], help="dotted paths outside orbcatch.* the checkpoint may build")
     args = parser.parse_args(argv)
     try:
-        play_vs_agent(args.checkpoint, args.episodes, args.seed, args.player, args.which)
+        play_vs_agent(args.checkpoint, args.episodes, args.seed, args.player, args.which, trusted=tuple(args.trust))
     except (OrbCatchError, ValueError, ImportError) as err:
         parser.exit(2, f"error: {err}\n")
 
