@@ -170,6 +170,19 @@ def curriculum_table(out: Path) -> list[str]:
     return lines
 
 
+def ablation_table(out: Path) -> list[str]:
+    """Level 2 from pixels after 40,000 steps: the preset's own run (its evaluation at 40k) vs one change."""
+    lines = ["| level 2, pixels, 40,000 steps | game score | good caught |", "|---|---|---|"]
+    for r in finished({j.name: j for j in jobs()}["pix_level2"], out):
+        for h in (h for h in r["history"] if h["step"] == 40_000):
+            lines.append(f"| the preset (its run's evaluation at 40k) | {h['return_mean']:.1f} "
+                         f"| {100 * h['catch_rate']:.0f}% |")
+    for job in (j for j in jobs() if j.group == "ablation"):
+        for r in finished(job, out):
+            lines.append(f"| {job.note}: `{job.overrides[-1]}` | {r['return_mean']:.1f} | {100 * r['catch_rate']:.0f}% |")
+    return lines
+
+
 def curves(out: Path, base: dict[str, Any], path: Path) -> None:
     import matplotlib
 
@@ -179,19 +192,21 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> None:
     fig, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=False)
     by = {(j.group, j.row): j for j in jobs()}
     for ax, row in zip(axes.ravel(), ROWS, strict=True):
-        for group, style in (("pixels", "-o"), ("state", "--")):
+        for group, style, colour in (("pixels", "-o", "C0"), ("state", "--", "C1")):
             for r in finished(by[(group, row)], out):
                 h = r["history"]
-                ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], style, ms=3,
-                        label=f"DQN {group} s{r['seed']}")
+                ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], style, ms=3, color=colour,
+                        label=f"DQN from {group}" if r["seed"] == 0 else None)
         for name, colour in (("expert", "green"), ("random", "red")):
             if row in base:
                 ax.axhline(base[row][name]["return_mean"], color=colour, ls=":", label=name)
         ax.set_title(row)
         ax.set_xlabel("agent steps")
         ax.set_ylabel("game score (10 eval episodes)")
-    axes[0, 0].legend(fontsize=7)
-    fig.tight_layout()
+    handles = {label: h for ax in axes.ravel() for h, label in zip(*ax.get_legend_handles_labels(), strict=True)}
+    fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=4, fontsize=9)
+    fig.subplots_adjust(bottom=0.12)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=80)
 
@@ -223,6 +238,7 @@ def collect(out: Path, images: Path) -> str:
     base = baselines(out)
     text = ["## Pixels", *ladder_table(out, base, "pixels"), "", "## State vector (MLP)",
             *ladder_table(out, base, "state"), "", "## Goal cue (level 4)", *cue_table(out), "",
+            "## Ablation (level 2, pixels)", *ablation_table(out), "",
             "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out), "",
             "## The cue band in small frames", *band_contrast()]
     curves(out, base, images / "ladder_curves.png")

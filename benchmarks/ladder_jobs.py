@@ -57,6 +57,11 @@ def jobs() -> list[Job]:
     out.append(Job("pix_level4_nocue", "cue", "level4",
                    ("experiment=level4", "total_steps=80000", "env.kwargs.level.show_goal_cue=false"),
                    note="trained without the cue band"))
+    for name, change, note in (("sparse", "reward=sparse", "no shaping (reward)"),
+                               ("explore", "agent.exploration_fraction=0.5", "epsilon over 50% (exploration)"),
+                               ("one_orb", "env.kwargs.level.max_orbs=1", "one orb at a time (the task)")):
+        out.append(Job(f"abl_level2_{name}", "ablation", "level2", ("experiment=level2", "total_steps=40000", change),
+                       note=note))
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"),

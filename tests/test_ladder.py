@@ -19,7 +19,7 @@ from orbcatch.envs.render import ORB_COLOURS
 
 ROOT = Path(__file__).resolve().parents[1]
 PRESETS = {"level2": 2, "level3": 3, "level4": 4, "level5": 5, "arena2x": 2}
-STEPS = {"level2": 80_000, "level3": 80_000, "level4": 150_000, "level5": 80_000, "arena2x": 60_000}
+STEPS = {"level2": 80_000, "level3": 80_000, "level4": 150_000, "level5": 50_000, "arena2x": 40_000}
 TINY = ["total_steps=200", "agent.learning_starts=100", "agent.buffer_size=500", "eval.every_steps=0",
         "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0", "torch_threads=1", "progress=false"]
 

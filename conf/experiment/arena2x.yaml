@@ -10,4 +10,4 @@ env:
       arena_scale: 2.0
       max_orbs: 5
 preset: {name: arena2x, env: level2}  # what the preset is for: env=<other> contradicts it
-total_steps: 60000
+total_steps: 40000

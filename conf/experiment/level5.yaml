@@ -5,4 +5,4 @@ defaults:
   - override /env: level5
 
 preset: {name: level5, env: level5}  # what the preset is for: env=<other> contradicts it
-total_steps: 80000
+total_steps: 50000
