@@ -92,8 +92,8 @@ def test_fast_agent_equals_the_textbook_agent_update_for_update(kwargs):
 
 
 def test_a_burst_of_updates_equals_the_same_updates_one_by_one():
-    """learn(): the fast agent draws 16 x 32 indices at once and updates as one burst; the
-    textbook agent draws 16 minibatches of 32 -- the same numbers from the same generator."""
+    """learn(): both draw the step's 16 minibatches of 32 at once; the textbook agent updates on
+    them one by one, the fast one as a burst with one target-network pass -- the same numbers."""
     textbook, fast = _pair(lr=1e-3)
     memories = _memory(seed=3), _memory(seed=3)
     for _ in range(4):

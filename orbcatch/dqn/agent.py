@@ -76,6 +76,8 @@ class DQNAgent:
         self.q_network = q_network.to(self.device)                      # theta
         self.target_network = copy.deepcopy(q_network).to(self.device)  # theta^-
         self.target_network.requires_grad_(False)
+        self.sync_pairs = list(zip([*self.target_network.parameters(), *self.target_network.buffers()],
+                                   [*self.q_network.parameters(), *self.q_network.buffers()], strict=True))
         self.n_actions, self.gamma = n_actions, gamma
         self.loss_fn = F.smooth_l1_loss if loss == "huber" else F.mse_loss
         self.max_grad_norm, self.double_dqn, self.tau = max_grad_norm, double_dqn, tau
@@ -139,10 +141,16 @@ class DQNAgent:
         return float(nn.utils.clip_grad_norm_(params, self.max_grad_norm))
 
     def learn(self, memory: Any, n_updates: int, batch_size: int, beta: float = 0.4) -> tuple[dict[str, Any], Any]:
-        """``n_updates`` updates, each on a fresh minibatch from the replay memory D; returns the
-        last update's figures and its batch (for the debug logger)."""
-        for _ in range(n_updates):
-            batch = memory.sample(batch_size, beta)
+        """``n_updates`` updates, each on its own minibatch from the replay memory D; returns the
+        last update's figures and its minibatch (for the debug logger).
+
+        Uniform replay draws the step's minibatches at once (``n_updates * batch_size`` transitions
+        with replacement: the same distribution as ``n_updates`` draws); prioritized replay draws
+        them one at a time, because each update changes the priorities of what it sampled."""
+        uniform = memory.tree is None
+        minibatches = memory.sample(n_updates * batch_size, beta).split(n_updates) if uniform else None
+        for k in range(n_updates):
+            batch = minibatches[k] if uniform else memory.sample(batch_size, beta)
             out = self.update(batch)
             if not torch.isfinite(out["td_loss"]):
                 break
@@ -153,8 +161,7 @@ class DQNAgent:
     def sync_target(self, tau: float | None = None) -> None:
         """theta^- <- tau theta + (1 - tau) theta^-  (tau = 1: the hard copy of the slide)."""
         tau = self.tau if tau is None else tau
-        for target, online in zip([*self.target_network.parameters(), *self.target_network.buffers()],
-                                  [*self.q_network.parameters(), *self.q_network.buffers()], strict=True):
+        for target, online in self.sync_pairs:
             if tau >= 1.0 or not target.is_floating_point():
                 target.copy_(online)
             else:

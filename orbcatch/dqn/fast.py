@@ -11,8 +11,8 @@ Three tricks, each measured in docs/benchmark.md and each tested against the tex
    CartPole update.
 3. **A burst of updates with one target forward**: theta^- does not change between the
    ``gradient_steps`` updates of one learning step (it is synced by env steps), so
-   Q(s', .; theta^-) of all their minibatches comes from one forward pass; the minibatches
-   are drawn as ``n`` draws of ``batch`` (the textbook's numbers) and gathered at once.
+   Q(s', .; theta^-) of all their minibatches comes from one forward pass (the minibatches
+   are drawn at once, as the textbook ``learn`` draws them).
 
 ``select_impl`` picks this class only where it is the same computation: the config's own
 agent (not a subclass), and a network whose parameters can share one vector.
@@ -73,12 +73,12 @@ class FastDQNAgent(DQNAgent):
         return self.update_many(batch, 1)
 
     def learn(self, memory: Any, n_updates: int, batch_size: int, beta: float = 0.4) -> tuple[dict[str, Any], Any]:
-        """As ``DQNAgent.learn``; with uniform replay the ``n_updates`` minibatches are drawn at once
-        and updated as one burst (prioritized replay: priorities change between updates)."""
+        """As ``DQNAgent.learn``; with uniform replay the ``n_updates`` minibatches are updated as one
+        burst (prioritized replay: priorities change between updates, so one at a time)."""
         if memory.tree is not None:  # prioritized replay
             return super().learn(memory, n_updates, batch_size, beta)
-        batch = memory.sample_many(n_updates, batch_size)
-        return self.update_many(batch, n_updates), batch
+        batch = memory.sample(n_updates * batch_size, beta)
+        return self.update_many(batch, n_updates), batch.minibatch(n_updates - 1, n_updates)
 
     def update_many(self, batch: ReplayBatch, n_updates: int) -> dict[str, Any]:
         """``n_updates`` gradient steps, step k on the k-th of ``n_updates`` equal slices of ``batch``."""
