@@ -29,8 +29,10 @@ class RunStopped(OrbCatchError):
 
     def __init__(self, signum: int, step: int, checkpoint: str) -> None:
         import signal
+        from pathlib import Path
 
         self.signum, self.step, self.checkpoint = signum, step, checkpoint
         self.exit_code = 128 + int(signum)
+        run_dir = Path(checkpoint).parent.parent
         super().__init__(f"stopped by {signal.Signals(signum).name} at step {step}; saved {checkpoint}; "
-                         f"continue with: python train.py resume={checkpoint}")
+                         f"continue with: python train.py resume={run_dir}")

@@ -8,8 +8,12 @@ next step boundary, then ``RunStopped`` (exit 143/130); ``resume=<run dir>`` goe
 
 from __future__ import annotations
 
+import errno
 import json
 import logging
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from datetime import datetime
 from pathlib import Path
 from typing import Any
@@ -19,8 +23,9 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 
 from orbcatch.config.checks import check_common, user_targets
+from orbcatch.config.compose import compose_config
 from orbcatch.errors import ConfigError, OrbCatchError, RunStopped
-from orbcatch.experiment.checkpoint import load_checkpoint
+from orbcatch.experiment.checkpoint import load_checkpoint, write_failure
 from orbcatch.experiment.context import RunContext, TrainingDiverged
 from orbcatch.experiment.curriculum import Curriculum
 from orbcatch.experiment.process import configure_process
@@ -36,6 +41,8 @@ USER_ERRORS = (OrbCatchError,)
 # what a resume may change (the run stays the same run); everything else is its identity
 RESUME_MAY_CHANGE = ("total_steps", "progress", "device", "torch_threads", "eval", "checkpoint", "resume",
                      "run_dir", "skip_finished", "trusted_targets", "keep_heap", "hydra")
+# an OSError with one of these is the machine's refusal (full disk, no permission), not a bug
+MACHINE_REFUSALS = (errno.ENOSPC, errno.EDQUOT, errno.EACCES, errno.EPERM, errno.EROFS)
 IDENTITY = ("env", "model", "agent", "preprocess", "reward", "exploration", "seed", "num_envs", "curriculum")
 
 
@@ -74,12 +81,14 @@ def _may_change(key: str) -> bool:
 
 def identity_changes(cfg: DictConfig, saved: DictConfig, keys: list[str] | None) -> list[str]:
     """The overrides that would make ``resume=`` a different run (env, model, agent, ...).
-    ``keys``: the command line's; None (``train(cfg)`` from Python): the identity sections of ``cfg``."""
+    ``keys``: the command line's; None (``train(cfg)`` from Python): the identity sections where
+    ``cfg`` differs from the project's defaults."""
     def differs(key: str) -> bool:
         return _plain(OmegaConf.select(cfg, key)) != _plain(OmegaConf.select(saved, key))
 
-    if keys is None:
-        return [key for key in IDENTITY if key in cfg and differs(key)]
+    if keys is None:  # from Python: what differs from the project's defaults is what the caller overrode
+        default = compose_config([])
+        keys = [key for key in IDENTITY if _plain(cfg.get(key)) != _plain(default.get(key))]
     changed = []
     for key in keys:
         if _may_change(key):
@@ -142,6 +151,25 @@ def prepare(cfg: DictConfig) -> tuple[DictConfig, Path, dict | None, Any]:
     return cfg, run_dir, state, spec
 
 
+@contextmanager
+def writer_threads_quiet() -> Iterator[None]:
+    """TensorBoard writes in a thread; on a full disk that thread dies with a traceback of its
+    own, and the writer hands the same OSError to the run at its next write (one line, below)."""
+    previous = threading.excepthook
+
+    def hook(args: Any) -> None:
+        if args.exc_type is not None and issubclass(args.exc_type, OSError) and args.exc_value.errno in MACHINE_REFUSALS:
+            log.debug("writer thread: %s", args.exc_value)
+            return
+        previous(args)
+
+    threading.excepthook = hook
+    try:
+        yield
+    finally:
+        threading.excepthook = previous
+
+
 def train(cfg: DictConfig) -> float:
     """Train the configured agent; returns the final evaluation's mean game score (or return)."""
     if in_multirun() and not cfg.get("torch_threads"):
@@ -165,11 +193,16 @@ def train(cfg: DictConfig) -> float:
     lock = RunDirLock(run_dir).acquire()  # one run per directory; stale .tmp files removed
     ctx = None
     try:
-        with stop_on_signals(StopFlag()) as stop:
+        with stop_on_signals(StopFlag()) as stop, writer_threads_quiet():
             seed_everything(cfg.seed)
             configure_process(cfg)
             ctx = RunContext(cfg, run_dir, device, state, hooks, stop)
             result = spec.train(ctx)
+    except OSError as err:
+        if isinstance(err, OrbCatchError) or err.errno not in MACHINE_REFUSALS:
+            raise
+        where = Path(err.filename) if err.filename else run_dir  # a TensorBoard write, say
+        raise write_failure(err, where, run_dir / "checkpoints" / "last.pt") from err
     finally:
         if ctx is not None:
             ctx.close()

@@ -63,6 +63,11 @@ def check_common(cfg: DictConfig) -> None:
     """The keys every family reads, each named with its allowed values, before any work."""
     check_keys(cfg)
     check_preset(cfg)
+    family = cfg.agent.get("family")
+    if family != "tabular" and (cfg.env.get("family") == "tabular" or not cfg.env.get("id")):
+        raise ConfigError(f"env={cfg.env.get('name', '?')} is a tabular world, but agent.family = {family!r} needs a "
+                          "Gymnasium env (env.id); allowed: env=cartpole or env=level1..5, or a tabular agent "
+                          "(agent=value_iteration, q_learning, ...)")
     require(is_int(cfg.seed, 0), "seed", cfg.seed, "an integer >= 0")
     require(is_int(cfg.total_steps, 1), "total_steps", cfg.total_steps, "an integer > 0")
     require(is_int(cfg.num_envs, 1), "num_envs", cfg.num_envs, "an integer >= 1")

@@ -99,7 +99,7 @@ class RunContext:
             try:
                 self._logger = RunLogger(self.dir, self.cfg.total_steps, self.cfg.progress, purge_step=self.step0 or None)
             except OSError as err:
-                raise write_failure(err, self.dir / "tb", None) from err
+                raise write_failure(err, self.dir / "tb", self.dir / "checkpoints" / "last.pt") from err
         return self._logger
 
     def set_env(self, cfg: DictConfig, **tags: Any) -> None:
