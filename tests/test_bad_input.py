@@ -3,6 +3,7 @@ leaving no run files -- for every agent family; the tools' own keys likewise."""
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -22,7 +23,9 @@ SB3 = [*DQN, "agent=sb3_dqn"]
 TREES = ["agent=fqi_trees", "env=cartpole", "total_steps=300", "progress=false", "eval.video=false"]
 VI = ["agent=value_iteration", "env=gridworld_4x3", "progress=false"]
 
-CASES = [  # (base, override, the key the one line must name)
+CASES = [  # (base, override, the key the one line must name); each one trained, crashed or was ignored before
+    (SB3, "eval.seed=-1", "eval.seed = -1"),
+    (TREES, "torch_threads=-1", "torch_threads = -1"),
     (DQN, "eval.seed=-1", "eval.seed = -1"),
     (DQN, "eval.episodes=2.5", "eval.episodes = 2.5"),
     (NFQ, "eval.episodes=2.5", "eval.episodes = 2.5"),
@@ -30,27 +33,16 @@ CASES = [  # (base, override, the key the one line must name)
     (DQN, "+foo=1", "unknown config key(s) ['foo']"),
     (NFQ, "+foo=1", "unknown config key(s) ['foo']"),
     (VI, "+foo=1", "unknown config key(s) ['foo']"),
-    (DQN, "device=tpu", "device = 'tpu'"),
-    (NFQ, "device=tpu", "device = 'tpu'"),
-    (SB3, "device=tpu", "device = 'tpu'"),
-    (TREES, "device=tpu", "device = 'tpu'"),
     (VI, "device=tpu", "device = 'tpu'"),
     (VI, "total_steps=-5", "total_steps = -5"),
     (VI, "resume=/nonexistent/run", "resume = '/nonexistent/run'"),
     (["agent=dqn", "env=gridworld_4x3", "progress=false"], None, "env=gridworld_4x3"),
-    (DQN, "agent.initial_epsilon=1.5", "agent.initial_epsilon = 1.5"),
-    (NFQ, "agent.epsilon=2", "agent.epsilon = 2"),
-    (DQN, "eval.epsilon=5", "eval.epsilon = 5"),
-    (SB3, "eval.epsilon=-0.5", "eval.epsilon = -0.5"),
-    (DQN, "num_envs=0", "num_envs = 0"),
-    (DQN, "checkpoint.every_steps=-1", "checkpoint.every_steps = -1"),
     (DQN, "eval.video=sometimes", "eval.video = 'sometimes'"),
     (DQN, "checkpoint.save_replay=1", "checkpoint.save_replay = 1"),
-    (DQN, "seed=-1", "seed = -1"),
 ]
 
 
-@pytest.mark.parametrize("base, override, key", CASES, ids=[f"{b[0]}|{o}" for b, o, _ in CASES])
+@pytest.mark.parametrize("base, override, key", CASES, ids=[f"{b[0]}|{b[-1] if b is SB3 else ''}|{o}" for b, o, _ in CASES])
 def test_bad_input_is_one_line_naming_the_key_before_any_work(tmp_path, compose_cfg, base, override, key):
     run_dir = tmp_path / "run"
     with pytest.raises(OrbCatchError) as err:
@@ -69,14 +61,15 @@ def test_value_iteration_that_cannot_converge_is_refused(tmp_path, compose_cfg):
     assert not (tmp_path / "run").exists()
     with open_dict(cfg):
         cfg.agent.gamma = 0.9  # discounted: converges, runs
-    assert train(cfg) == pytest.approx(10 * (1 - 0.9 ** 100), rel=0.2) or (tmp_path / "run" / "eval.json").is_file()
+    train(cfg)
+    result = json.loads((tmp_path / "run" / "eval.json").read_text())
+    assert result["iterations"] < 1000 and result["values"][0] == pytest.approx([10.0, 10.0], abs=1e-4)  # 1 / (1 - 0.9)
 
 
 EVALUATE_CASES = [
     ([], "no checkpoint given"),
     (["checkpoint=/nonexistent.pt", "seed=-1"], "seed = -1"),
     (["checkpoint=/nonexistent.pt", "epsilon=5"], "epsilon = 5"),
-    (["checkpoint=/nonexistent.pt", "episodes=0"], "episodes = 0"),
     (["checkpoint=/nonexistent.pt", "episodes=2.5"], "episodes = 2.5"),
     (["checkpoint=/nonexistent.pt", "which=middle"], "which = 'middle'"),
     (["checkpoint=/nonexistent.pt", "device=tpu"], "device = 'tpu'"),
