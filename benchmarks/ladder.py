@@ -78,13 +78,14 @@ def baselines(out: Path) -> dict[str, Any]:
     cache = out / "baselines.json"
     cached = load(cache) or {}
     for job in jobs():
-        if job.group != "pixels" or job.row in cached:
+        key = job.row if job.group == "pixels" else job.name
+        if job.group not in ("pixels", "ablation") or key in cached:
             continue
         cfg = compose(job.overrides)
         level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
         args = dict(level=level, episodes=int(cfg.eval.episodes), seed=int(cfg.eval.seed),
                     frame_skip=int(cfg.preprocess.frame_skip), max_episode_steps=int(cfg.env.max_episode_steps))
-        cached[job.row] = {name: evaluate_policy(name, **args) for name in ("random", "expert", "expert_cue")}
+        cached[key] = {name: evaluate_policy(name, **args) for name in ("random", "expert", "expert_cue")}
     cache.write_text(json.dumps(cached, indent=1))
     return cached
 
@@ -170,16 +171,22 @@ def curriculum_table(out: Path) -> list[str]:
     return lines
 
 
-def ablation_table(out: Path) -> list[str]:
+def ablation_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2 from pixels after 40,000 steps: the preset's own run (its evaluation at 40k) vs one change."""
-    lines = ["| level 2, pixels, 40,000 steps | game score | good caught |", "|---|---|---|"]
+    lines = ["| level 2, pixels, 40,000 steps | game score | good caught | random | expert |",
+             "|---|---|---|---|---|"]
+    b = base.get("level2", {})
     for r in finished({j.name: j for j in jobs()}["pix_level2"], out):
         for h in (h for h in r["history"] if h["step"] == 40_000):
             lines.append(f"| the preset (its run's evaluation at 40k) | {h['return_mean']:.1f} "
-                         f"| {100 * h['catch_rate']:.0f}% |")
+                         f"| {100 * h['catch_rate']:.0f}% | {b['random']['return_mean']:.1f} "
+                         f"| {b['expert']['return_mean']:.1f} |")
     for job in (j for j in jobs() if j.group == "ablation"):
+        b = base.get(job.name, {})
         for r in finished(job, out):
-            lines.append(f"| {job.note}: `{job.overrides[-1]}` | {r['return_mean']:.1f} | {100 * r['catch_rate']:.0f}% |")
+            lines.append(f"| {job.note}: `{job.overrides[-1]}` | {r['return_mean']:.1f} | "
+                         f"{100 * r['catch_rate']:.0f}% | {b['random']['return_mean']:.1f} "
+                         f"| {b['expert']['return_mean']:.1f} |")
     return lines
 
 
@@ -238,7 +245,7 @@ def collect(out: Path, images: Path) -> str:
     base = baselines(out)
     text = ["## Pixels", *ladder_table(out, base, "pixels"), "", "## State vector (MLP)",
             *ladder_table(out, base, "state"), "", "## Goal cue (level 4)", *cue_table(out), "",
-            "## Ablation (level 2, pixels)", *ablation_table(out), "",
+            "## Ablation (level 2, pixels)", *ablation_table(out, base), "",
             "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out), "",
             "## The cue band in small frames", *band_contrast()]
     curves(out, base, images / "ladder_curves.png")

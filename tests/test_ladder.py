@@ -61,17 +61,20 @@ def test_train_refuses_a_preset_with_a_contradicting_env(tmp_path):
     assert "experiment=level4" in proc.stderr and "env=level2" in proc.stderr
 
 
-@pytest.mark.parametrize("name", sorted(PRESETS))
-def test_tiny_run_of_each_preset(tmp_path, name):
-    run = tmp_path / name
-    proc = subprocess.run([sys.executable, "train.py", f"experiment={name}", *TINY, f"run_dir={run}"],
-                          cwd=ROOT, capture_output=True, text=True, timeout=120)
+def test_tiny_run_of_each_preset(tmp_path):
+    """All five presets train 200 steps in one process (Hydra's basic launcher: one import)."""
+    proc = subprocess.run([sys.executable, "train.py", "-m", "hydra/launcher=basic",
+                           "experiment=" + ",".join(sorted(PRESETS)), *TINY, f"hydra.sweep.dir={tmp_path}"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-2000:]
-    result = json.loads((run / "eval.json").read_text())
-    assert result["env_steps"] == 200 and result["episodes"] == 1
-    assert (run / "checkpoints" / "last.pt").is_file()
-    lives = LEVELS[PRESETS[name]].lives  # an untrained greedy agent: the episode ends on lives
-    assert result["misses"] <= lives and result["return_mean"] >= -lives - 10
+    runs = {d.name.split("experiment=")[1].split(",")[0]: d for d in tmp_path.iterdir() if d.is_dir()}
+    assert sorted(runs) == sorted(PRESETS)
+    for name, run in runs.items():
+        result = json.loads((run / "eval.json").read_text())
+        assert result["env_steps"] == 200 and result["episodes"] == 1
+        assert (run / "checkpoints" / "last.pt").is_file()
+        lives = LEVELS[PRESETS[name]].lives  # an untrained greedy agent: the episode ends on lives
+        assert result["misses"] <= lives and result["return_mean"] >= -lives - 10
 
 
 def _band(mode, goal: int) -> np.ndarray:

@@ -1,6 +1,10 @@
 # @package _global_
-# Level 5 from pixels (DQN preset of the main job, conf/agent/dqn_pixels.yaml).
-# MEASURED: (filled in from benchmarks/ladder.py)
+# Level 5 from pixels: pegs, 4 orbs, a 1.5x wider arena.
+# Measured (seed 0, torch_threads=1 on this shared 2-core CPU machine; docs/ladder.md):
+# 50,000 steps in 12.3 min -> game score -5.1, 17% of the good orbs caught; random -4.7,
+# scripted expert 5.8.  NOT learned: at the random agent's level (the budget is what this
+# machine had left, not a recommendation).
+# Reproduce: python train.py experiment=level5 (add torch_threads=1 to match).
 defaults:
   - override /env: level5
 
