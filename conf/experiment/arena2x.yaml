@@ -1,5 +1,10 @@
 # @package _global_
-# A 2x arena (level 2's orbs, 800 wide, 5 orbs at once) from pixels.
+# A 2x arena from pixels: level 2's orbs, up to 5 at once (max_orbs), in an 800-wide arena.
+# Measured (seed 0, torch_threads=1 on this shared 2-core CPU machine; docs/ladder.md):
+# 40,000 steps in 12.0 min -> game score -3.9, 18% of the good orbs caught (best
+# evaluation -3.8 at 10k); random -4.0, scripted expert 3.2.  NOT learned
+# (the budget is what this machine had left, not a recommendation).
+# Reproduce: python train.py experiment=arena2x (add torch_threads=1 to match).
 defaults:
   - override /env: level2
 
