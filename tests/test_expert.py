@@ -11,8 +11,8 @@ from orbcatch.envs.expert import ScriptedExpert, evaluate_policy, expert_traject
 
 ARENA2X = {"base": 2, "name": "arena2x", "arena_scale": 2.0, "max_orbs": 5}
 # (level, the expert's least margin over random in mean game score on 3 evaluation episodes).
-# Measured (seeds 1000000-1000002, frame skip 4): random -2.0 / -5.0 / -4.3 / -5.0 / -5.0 / -5.0,
-# expert 25.0 / 15.7 / 21.0 / 23.0 / 7.0 / 4.0 on levels 1-5 and the 2x arena.
+# Measured (seeds 1000000-1000002, frame skip 4): random -1.7 / -5.0 / -4.3 / -5.0 / -5.0 / -4.3,
+# expert 25.0 / 15.7 / 21.0 / 23.0 / 7.0 / 2.3 on levels 1-5 and the 2x arena.
 MARGINS = [(1, 20.0), (2, 10.0), (3, 10.0), (4, 10.0), (5, 5.0), (ARENA2X, 4.0)]
 
 
