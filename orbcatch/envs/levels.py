@@ -18,9 +18,12 @@ time in seconds.  One agent step advances the world ``physics_substeps * substep
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Any
+
+from orbcatch.errors import ConfigError
 
 ARENA_BASE_WIDTH = 400.0
 ARENA_HEIGHT = 400.0
@@ -81,19 +84,24 @@ class LevelSpec:
             ("physics_substeps", self.physics_substeps >= 1, "an integer >= 1"),
             ("substep_dt", 0 < self.substep_dt <= 0.1, "in (0, 0.1] seconds"),
         ]
+        for f in fields(self):  # inf and nan pass every range check below: refused first
+            value = getattr(self, f.name)
+            if isinstance(value, float) and not math.isfinite(value):
+                raise ConfigError(f"LevelSpec '{self.name}': {f.name} = {value!r} is not a finite number; "
+                                  "allowed: a finite float (see conf/env/level1.yaml for the ranges)")
         for name, ok, allowed in checks:
             if not ok:
-                raise ValueError(
+                raise ConfigError(
                     f"LevelSpec '{self.name}': {name} = {getattr(self, name)!r} is out of range; "
                     f"allowed: {allowed}"
                 )
         for i, peg in enumerate(self.obstacles):
             if len(peg) != 3:
-                raise ValueError(f"LevelSpec '{self.name}': obstacles[{i}] = {peg!r}; "
+                raise ConfigError(f"LevelSpec '{self.name}': obstacles[{i}] = {peg!r}; "
                                  "allowed: a triple (x_frac, y_frac, radius)")
             x, y, r = peg
             if not (0 <= x <= 1 and 0 <= y <= 1 and r > 0):
-                raise ValueError(f"LevelSpec '{self.name}': obstacles[{i}] = {peg!r} is out of "
+                raise ConfigError(f"LevelSpec '{self.name}': obstacles[{i}] = {peg!r} is out of "
                                  "range; allowed: x_frac and y_frac in [0, 1], radius > 0")
         return self
 
@@ -133,7 +141,7 @@ def make_level(level: int | str | LevelSpec | Mapping[str, Any] = 1, **overrides
     fields.update(overrides)
     unknown = sorted(set(fields) - set(_FIELDS))
     if unknown:
-        raise ValueError(f"unknown level field(s) {unknown}; allowed: {sorted(_FIELDS)}")
+        raise ConfigError(f"unknown level field(s) {unknown}; allowed: {sorted(_FIELDS)}")
     if "obstacles" in fields:
         fields["obstacles"] = tuple(tuple(float(v) for v in peg) for peg in fields["obstacles"])
     return dataclasses.replace(base, **fields).validate()
@@ -144,6 +152,6 @@ def _named(level: int | str) -> LevelSpec:
     if isinstance(level, str) and level.removeprefix("level").isdigit():
         key = int(level.removeprefix("level"))
     if isinstance(key, bool) or key not in LEVELS:
-        raise ValueError(f"unknown level {level!r}; allowed: {sorted(LEVELS)} "
+        raise ConfigError(f"unknown level {level!r}; allowed: {sorted(LEVELS)} "
                          "(or a LevelSpec / mapping of LevelSpec fields)")
     return LEVELS[key]

@@ -13,6 +13,7 @@ from orbcatch.envs.levels import ARENA_HEIGHT, LevelSpec, make_level
 from orbcatch.envs.physics import World
 from orbcatch.envs.render import Rasteriser
 from orbcatch.envs.rewards import RewardShaper
+from orbcatch.errors import ConfigError
 
 ACTION_NAMES = ("NOOP", "LEFT", "RIGHT")
 OBS_TYPES = ("pixels", "state")
@@ -115,15 +116,15 @@ class OrbCatchEnv(gym.Env):
                  state_slots: int = 6, **level_fields: Any) -> None:
         self.spec_level = spec = make_level(level, **level_fields)
         if obs_type not in OBS_TYPES:
-            raise ValueError(f"unknown obs_type {obs_type!r}; allowed: {list(OBS_TYPES)}")
+            raise ConfigError(f"unknown obs_type {obs_type!r}; allowed: {list(OBS_TYPES)}")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"unknown render_mode {render_mode!r}; allowed: "
+            raise ConfigError(f"unknown render_mode {render_mode!r}; allowed: "
                              f"{self.metadata['render_modes'] + [None]}")
         obs_size = tuple(int(v) for v in obs_size)
         if len(obs_size) != 2 or min(obs_size) < 16:
-            raise ValueError(f"obs_size = {obs_size!r}; allowed: (height, width), each >= 16")
+            raise ConfigError(f"obs_size = {obs_size!r}; allowed: (height, width), each >= 16")
         if state_slots < spec.max_orbs:
-            raise ValueError(f"state_slots = {state_slots} is smaller than max_orbs = "
+            raise ConfigError(f"state_slots = {state_slots} is smaller than max_orbs = "
                              f"{spec.max_orbs}; allowed: >= max_orbs")
         self.obs_type, self.render_mode, self.state_slots = obs_type, render_mode, state_slots
         self.metadata = {**self.metadata, "render_fps": round(1 / (spec.physics_substeps * spec.substep_dt))}
@@ -161,7 +162,7 @@ class OrbCatchEnv(gym.Env):
         if self.world is None:
             raise RuntimeError("OrbCatchEnv.step() called before reset()")
         if not (isinstance(action, _INTEGERS) and 0 <= action < 3) and not self.action_space.contains(action):
-            raise ValueError(f"action {action!r} is not in the action space; allowed: "
+            raise ConfigError(f"action {action!r} is not in the action space; allowed: "
                              + ", ".join(f"{i} {n}" for i, n in enumerate(ACTION_NAMES)))
         spec, world = self.spec_level, self.world
         self._maybe_spawn()

@@ -19,6 +19,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+from orbcatch.errors import ConfigError
+
 SHAPING_TERMS = ("distance", "backstep", "potential", "step_cost")
 
 
@@ -27,11 +29,11 @@ def check_weights(weights: Mapping[str, float] | None) -> dict[str, float]:
     weights = dict(weights or {})
     unknown = sorted(set(weights) - set(SHAPING_TERMS))
     if unknown:
-        raise ValueError(f"unknown reward shaping term(s) {unknown}; allowed: {list(SHAPING_TERMS)}")
+        raise ConfigError(f"unknown reward shaping term(s) {unknown}; allowed: {list(SHAPING_TERMS)}")
     out = {}
     for name, w in weights.items():
         if isinstance(w, bool) or not isinstance(w, (int, float)):
-            raise ValueError(f"reward shaping weight {name} = {w!r}; allowed: a number")
+            raise ConfigError(f"reward shaping weight {name} = {w!r}; allowed: a number")
         if w:
             out[name] = float(w)
     return out
@@ -42,7 +44,7 @@ class RewardShaper:
 
     def __init__(self, weights: Mapping[str, float] | None, gamma: float, arena_width: float) -> None:
         if not 0.0 <= gamma <= 1.0:
-            raise ValueError(f"shaping gamma = {gamma!r} is out of range; allowed: [0, 1]")
+            raise ConfigError(f"shaping gamma = {gamma!r} is out of range; allowed: [0, 1]")
         self.weights, self.gamma, self.arena_width = check_weights(weights), gamma, arena_width
         self.last_direction = 0
 
