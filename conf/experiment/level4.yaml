@@ -3,7 +3,7 @@
 # Measured (seed 0, torch_threads=1 on this shared 2-core CPU machine; docs/ladder.md):
 # 150,000 steps in 24.3 min -> game score -4.3, 29% of the good orbs caught (best evaluation
 # -2.6 / 38% at 60k); random -5.4, scripted expert 23.2.  NOT learned within this budget, and
-# the agent ignores the band (wrong band at evaluation: -4.2).  From the state vector: -0.4 /
+# the agent ignores the band (wrong band at evaluation: -4.2).  From the state vector (seed 0): -0.4 /
 # 50% in 20k steps, and a wrong goal entry drops it to -6.5.
 # Reproduce: python train.py experiment=level4 (add torch_threads=1 to match).
 defaults:
