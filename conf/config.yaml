@@ -21,7 +21,7 @@ num_envs: 1               # parallel envs (Gymnasium SyncVectorEnv)
 torch_threads: 0          # 0: torch's default (all cores); multirun jobs default to 1
 keep_heap: true           # glibc malloc keeps freed memory: ~8% faster pixel training (orbcatch/experiment/allocator.py)
 progress: true            # live progress bar (step, SPS, game score, epsilon)
-preset: {name: null, requires: {}}   # set by experiment presets: the keys they are meant for
+preset: {name: null, env: null, requires: {}}   # set by experiment presets: the env and keys they are meant for
 skip_finished: true       # a run dir that already holds eval.json is not trained again (sweep resume)
 trusted_targets: []       # _target_s outside orbcatch.*/examples.* that a checkpoint's config may build (resume=)
 

@@ -53,7 +53,6 @@ def test_a_contradicting_env_is_visible_in_the_composed_config():
     assert cfg.env.kwargs.level.name == "level2"  # what would silently be trained without the check
 
 
-@pytest.mark.xfail(strict=True, reason="needs the preset.env check in the config checks (issue 13 report)")
 def test_train_refuses_a_preset_with_a_contradicting_env(tmp_path):
     proc = subprocess.run([sys.executable, "train.py", "experiment=level4", "env=level2", *TINY,
                            f"run_dir={tmp_path / 'run'}"], cwd=ROOT, capture_output=True, text=True, timeout=120)

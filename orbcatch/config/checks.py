@@ -21,6 +21,12 @@ def check_preset(cfg: DictConfig) -> None:
     """An ``experiment=`` preset is tuned for some agents and envs (``preset.requires``): combined
     with another (``experiment=cartpole_dqn agent=nfq``) its keys would not mean the same."""
     preset = cfg.get("preset") or {}
+    want = preset.get("env")  # the level preset's own env: another one would get its budget silently
+    base = OmegaConf.select(cfg, "env.kwargs.level.base", default=None)  # env=levelN sets base N
+    have = f"level{base}" if base is not None else OmegaConf.select(cfg, "env.id")
+    if want and have != want:
+        raise ConfigError(f"experiment={preset.get('name')} is a preset for env={want}, got env={have}; allowed: "
+                          f"drop env={have}, or change the level with env.kwargs.level.<field>=...")
     for key, allowed in (preset.get("requires") or {}).items():
         value = OmegaConf.select(cfg, key)
         if value not in list(allowed):
