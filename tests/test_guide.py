@@ -66,7 +66,7 @@ def test_the_guide_has_the_commands_of_every_task():
     argv = [" ".join(a) for a, _ in COMMANDS]
     for needle in ("reward.fn._target_=examples.student.reward", "preprocess.wrappers.student._target_=examples",
                    "model._target_=examples.student.network", "exploration._target_=examples.student",
-                   "orbcatch.tools.sanity", "orbcatch.tools.debug", "orbcatch.tools.play_vs_agent", "env=level5"):
+                   "orbcatch.tools.sanity", "orbcatch.tools.debug", "orbcatch.tools.play_vs_agent", "experiment=level5"):
         assert any(needle in a for a in argv), needle
     assert all(a[0] in (PYTHON.strip(), ".venv/bin/tensorboard") for a, _ in COMMANDS)
 
