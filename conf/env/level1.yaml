@@ -30,4 +30,6 @@ kwargs:
     basket_friction: 0.25
     lives: 3
     physics_substeps: 3
+    # no tunnelling: sqrt(orb_speed^2 + orb_vx_max^2 + 2 gravity 400) + basket_max_speed must stay
+    # <= (orb_radius + 2) / substep_dt, or the level is refused (faster orbs: smaller sub-steps)
     substep_dt: 0.016666666666666666

@@ -27,6 +27,7 @@ from orbcatch.errors import ConfigError
 
 ARENA_BASE_WIDTH = 400.0
 ARENA_HEIGHT = 400.0
+WALL_THICKNESS = 4.0  # walls, floor and the basket's rim are segments of radius WALL_THICKNESS / 2
 CUE_MODES = (False, True, "wrong", "frozen")  # values of LevelSpec.show_goal_cue
 
 
@@ -59,6 +60,25 @@ class LevelSpec:
     @property
     def arena_width(self) -> float:
         return ARENA_BASE_WIDTH * self.arena_scale
+
+    def max_orb_speed(self) -> float:
+        """An upper bound on an orb's speed: |v| <= sqrt(v0^2 + vx_max^2 + 2 g H) + basket_max_speed.
+
+        Energy conservation from the spawn point (below the ceiling, so a fall of at most H):
+        bounces with elasticity <= 1 add no energy; the basket's rim is inelastic, so its push
+        adds at most the basket's own speed.
+        """
+        return math.sqrt(self.orb_speed ** 2 + self.orb_vx_max ** 2 + 2 * self.gravity * ARENA_HEIGHT) \
+            + self.basket_max_speed
+
+    def tunnel_speed(self) -> float:
+        """The speed at which an orb moves its radius plus a wall's half thickness in one sub-step.
+
+        pymunk tests for collisions at the end of each sub-step (discrete collision detection):
+        an orb whose centre moves further than ``orb_radius + WALL_THICKNESS / 2`` in one
+        sub-step can land beyond a wall's centre line and be pushed out on the far side.
+        """
+        return (self.orb_radius + WALL_THICKNESS / 2) / self.substep_dt
 
     def validate(self) -> LevelSpec:
         """Raise ``ValueError`` naming the field and its allowed values if out of range."""
@@ -95,6 +115,13 @@ class LevelSpec:
                     f"LevelSpec '{self.name}': {name} = {getattr(self, name)!r} is out of range; "
                     f"allowed: {allowed}"
                 )
+        if self.max_orb_speed() > self.tunnel_speed():
+            raise ConfigError(
+                f"LevelSpec '{self.name}': orbs can reach {self.max_orb_speed():.0f} units/s (from orb_speed, "
+                f"orb_vx_max, gravity and basket_max_speed), faster than the {self.tunnel_speed():.0f} units/s "
+                f"at which one physics sub-step carries an orb through a wall; allowed: substep_dt <= "
+                f"{(self.orb_radius + WALL_THICKNESS / 2) / self.max_orb_speed():.4g} (raise physics_substeps "
+                "to keep the step's length), a larger orb_radius, or slower orbs")
         for i, peg in enumerate(self.obstacles):
             if len(peg) != 3:
                 raise ConfigError(f"LevelSpec '{self.name}': obstacles[{i}] = {peg!r}; "

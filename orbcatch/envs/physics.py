@@ -4,6 +4,11 @@ The env owns the rules (score, lives, goal); this module owns the physics.  Catc
 misses are detected by pymunk collision callbacks (``Space.on_collision``, pymunk >= 7):
 an orb touching the sensor inside the basket's mouth is a catch, an orb touching the
 floor is a miss.  Resolved orbs are removed after the physics sub-step that saw them.
+
+Tunnelling: ``LevelSpec.validate`` refuses a level whose orbs could cross a wall in one
+sub-step (``max_orb_speed() > tunnel_speed()``), and an orb found outside the arena all the
+same (an energy-transferring pile-up the bound does not cover) counts as missed: every orb
+that leaves the arena is counted (``World.escaped`` says how many left through a wall).
 """
 
 from __future__ import annotations
@@ -13,12 +18,11 @@ from dataclasses import dataclass, field
 import numpy as np
 import pymunk
 
-from orbcatch.envs.levels import ARENA_HEIGHT, LevelSpec
+from orbcatch.envs.levels import ARENA_HEIGHT, WALL_THICKNESS, LevelSpec
 
 ORB, CATCH_ZONE, FLOOR = 1, 2, 3  # pymunk collision types
 BASKET_HEIGHT = 26.0
 BASKET_FLOOR_GAP = 2.0
-WALL_THICKNESS = 4.0
 CUE_BAND = 14.0  # world units at the top reserved for the goal cue
 
 
@@ -56,6 +60,7 @@ class World:
         self.orbs: list[Orb] = []
         self._by_shape: dict[pymunk.Shape, Orb] = {}
         self._resolved: dict[Orb, bool] = {}  # orb -> caught (True) or missed (False)
+        self.escaped = 0  # orbs that left the arena other than through the floor (counted as missed)
         self._build_arena()
         self._build_basket()
         self.space.on_collision(ORB, CATCH_ZONE, begin=self._on_resolve, data=True)
@@ -141,7 +146,24 @@ class World:
         self.basket_x = target  # pymunk integrated the same x; we keep our copy to skip a read
         self.basket_vx = 0.0 if hit_wall else v
         self.orb_cache = self.orb_states()
+        if self.orb_cache and self._outside(self.orb_cache):
+            if events is NO_EVENTS:
+                events = StepEvents()
+            self._remove_resolved(events)
+            self.orb_cache = self.orb_states()
         return events
+
+    def _outside(self, orbs: list[tuple[float, float, int, pymunk.Body]]) -> bool:
+        """Mark every orb whose centre is outside the arena as missed; True if there was one."""
+        w, h = self.width, self.height
+        if all(0.0 <= x <= w and 0.0 <= y <= h for x, y, _, _ in orbs):
+            return False
+        for orb in self.orbs:
+            x, y = orb.body.position
+            if not (0.0 <= x <= w and 0.0 <= y <= h):
+                self._resolved[orb] = False
+                self.escaped += 1
+        return True
 
     def _on_resolve(self, arbiter: pymunk.Arbiter, space: pymunk.Space, caught: bool) -> None:
         orb = self._by_shape.get(arbiter.shapes[0])
