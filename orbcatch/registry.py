@@ -77,6 +77,8 @@ def lookup(family: Any) -> AgentSpec:
                               f"allowed: {sorted(AGENTS)} or a dotted path to an AgentSpec") from err
         if isinstance(spec, AgentSpec):
             return spec
+        if callable(getattr(spec, "run", None)):  # a lecture system's spec (irl, backgammon, ...): it sits
+            return AgentSpec(check=getattr(spec, "check", None), run=spec.run)  # below this layer, so duck-typed
         raise ConfigError(f"agent.family = {family!r} is a {type(spec).__name__}, not an AgentSpec; "
                           "allowed: a dotted path to an orbcatch.registry.AgentSpec")
     raise ConfigError(f"agent.family = {family!r} is unknown; allowed: {sorted(AGENTS)} "
