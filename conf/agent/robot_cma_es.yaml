@@ -1,0 +1,6 @@
+# CMA-ES (the `cma` library), bounded to the parameters' box, sigma0 = 2 eps; `repeats` trials per candidate
+family: robots
+name: cma_es
+budget: 450
+eps: 0.05
+repeats: 3

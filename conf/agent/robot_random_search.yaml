@@ -1,0 +1,5 @@
+# Random search: uniform gaits in the parameters' physical box, each scored by `repeats` trials; keep the best
+family: robots
+name: random_search
+budget: 450
+repeats: 3
