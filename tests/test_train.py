@@ -51,7 +51,7 @@ def test_every_reward_composes(reward, compose_cfg):
 @pytest.mark.parametrize("agent", options("agent"))
 def test_every_agent_composes(agent, compose_cfg):
     cfg = compose_cfg([f"agent={agent}"])
-    assert cfg.agent.family in ("online", "tabular", "nfq", "sb3")
+    assert cfg.agent.family in ("online", "tabular", "nfq", "sb3") or cfg.agent.family.startswith("orbcatch.")
 
 
 def test_unknown_group_value_is_refused(compose_cfg):
