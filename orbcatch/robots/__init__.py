@@ -9,6 +9,7 @@ import gymnasium as gym
 
 ENV_IDS = {
     "orbcatch/RobotQuadruped-v0": ("orbcatch.robots.quadruped:QuadrupedEnv", 150),
+    "orbcatch/RobotHelicopter-v0": ("orbcatch.robots.helicopter:HelicopterEnv", 500),
 }
 
 for _id, (_entry, _steps) in ENV_IDS.items():

@@ -19,7 +19,7 @@ from orbcatch.robots.quadruped import QuadrupedEnv, targets_to_action
 
 
 def to_physical(u: np.ndarray) -> np.ndarray:
-    return LOW + np.clip(u, 0, 1) * (HIGH - LOW)
+    return np.clip(LOW + np.clip(u, 0, 1) * (HIGH - LOW), LOW, HIGH)  # no rounding past an end
 
 
 def to_unit(theta: np.ndarray) -> np.ndarray:
