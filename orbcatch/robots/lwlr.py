@@ -23,7 +23,7 @@ from orbcatch.robots.helicopter import DT
 class LWLR:
     """LWLR for many queries at once: ``predict(Q)`` solves one weighted fit per row of Q."""
 
-    def __init__(self, X: np.ndarray, Y: np.ndarray, tau: float = 1.0, ridge: float = 1e-6) -> None:
+    def __init__(self, X: np.ndarray, Y: np.ndarray, tau: float = 1.0, ridge: float = 1e-9) -> None:
         X, Y = np.asarray(X, dtype=np.float64), np.asarray(Y, dtype=np.float64)
         self.scale = 1.0 / np.maximum(X.std(axis=0), 1e-9)
         self.Xs = X * self.scale                                   # (N, d) scaled inputs
@@ -34,17 +34,20 @@ class LWLR:
         self.XY = (X1[:, :, None] * Y[:, None, :]).reshape(len(X), -1)    # (N, (d+1) k)
 
     def weights(self, Q: np.ndarray) -> np.ndarray:
-        """(m, N) Gaussian kernel weights of the training points for each query."""
+        """(m, N) Gaussian kernel weights of the training points for each query (up to a factor
+        per query, which the weighted least squares do not see)."""
         Qs = np.atleast_2d(Q) * self.scale
-        sq = (Qs ** 2).sum(1)[:, None] - 2 * Qs @ self.Xs.T + (self.Xs ** 2).sum(1)[None, :]
-        return np.exp(-np.maximum(sq, 0.0) / (2 * self.tau ** 2))
+        sq = np.maximum((Qs ** 2).sum(1)[:, None] - 2 * Qs @ self.Xs.T + (self.Xs ** 2).sum(1)[None, :], 0.0)
+        sq -= sq.min(axis=1, keepdims=True)  # a common factor per query: beta is unchanged, nothing underflows
+        return np.exp(-sq / (2 * self.tau ** 2))
 
     def predict(self, Q: np.ndarray) -> np.ndarray:
         """(m, k) predictions at the queries Q (m, d)."""
         Q = np.atleast_2d(np.asarray(Q, dtype=np.float64))
         W = self.weights(Q)
         m = len(Q)
-        A = (W @ self.XX).reshape(m, self.d1, self.d1) + self.ridge * np.eye(self.d1)
+        A = (W @ self.XX).reshape(m, self.d1, self.d1)
+        A += self.ridge * W.sum(1)[:, None, None] * np.eye(self.d1)  # ridge relative to the total weight
         B = (W @ self.XY).reshape(m, self.d1, self.k)
         beta = np.linalg.solve(A, B)                               # (m, d + 1, k)
         Q1 = np.hstack([np.ones((m, 1)), Q])
