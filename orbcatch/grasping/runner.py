@@ -24,8 +24,8 @@ META = ("family", "name", "_target_", "id")
 TD = {"alpha": 0.5, "gamma": 0.9, "lambda_": 0.8, "epsilon": 0.3, "method": "sarsa", "trace": "replacing"}
 EXPERIMENTS: dict[str, dict[str, Any]] = {  # agent.name -> its fields and defaults
     "grasp_search": {**TD, "beta": 0.95, "cutoff": True, "episodes": 800, "max_steps": 30, "compare": True},
-    "grasp_partition": {**TD, "epsilon": 0.1, "lambda_": 0.0, "episodes": 300, "max_steps": 200, "goal_cm": 1.0,
-                        "goal_deg": 10.0, "eval_starts": 50},
+    "grasp_partition": {"alpha": 0.5, "gamma": 0.9, "epsilon": 0.1, "episodes": 300, "max_steps": 200,
+                        "eval_starts": 50},
     "grasp_self_evaluative": {**TD, "epsilon": 0.1, "lambda_": 0.0, "episodes": 400, "max_steps": 60},
     "grasp_cascade": {**TD, "epsilon": 0.1, "lambda_": 0.0, "episodes": 300, "max_steps": 300, "stages": 3,
                       "exploration": "greedy"},
