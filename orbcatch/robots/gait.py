@@ -52,7 +52,7 @@ def check_gait(theta, key: str = "gait") -> np.ndarray:
         raise ConfigError(f"{key} has {theta.size} values; allowed: exactly {len(NAMES)} ({', '.join(NAMES)})")
     for i, name in enumerate(NAMES):
         if not (np.isfinite(theta[i]) and LOW[i] <= theta[i] <= HIGH[i]):
-            raise ConfigError(f"{key}.{name} = {theta[i]!r} is out of its physical range; "
+            raise ConfigError(f"{key}.{name} = {float(theta[i])!r} is out of its physical range; "
                               f"allowed: [{LOW[i]:g}, {HIGH[i]:g}]")
     return theta
 

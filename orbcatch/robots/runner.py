@@ -58,10 +58,11 @@ def number(key: str, value: Any, low: float, high: float = float("inf"), integer
 
 
 def tasks() -> dict[str, Task]:
+    from orbcatch.robots.crawler_task import CRAWLER
     from orbcatch.robots.gait_task import GAIT
     from orbcatch.robots.hover_task import HOVER
 
-    return {"quadruped": GAIT, "helicopter": HOVER}
+    return {"quadruped": GAIT, "helicopter": HOVER, "crawler": CRAWLER}
 
 
 def run_robot(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
