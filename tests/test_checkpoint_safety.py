@@ -1,6 +1,6 @@
 """Issue 14, item 1: opening a checkpoint runs no code of the file's choosing.
 
-Every loader (evaluate.py, resume=, play_vs_agent, tree FQI's forests) is given crafted files:
+Every loader (evaluate.py, resume=, play_vs_agent, the debug tool, tree FQI's forests) is given crafted files:
 an old-format pickle whose unpickling writes a marker, a v2 file whose payload is such a
 pickle, a genuine file whose stored config names a foreign ``_target_``, a tree checkpoint with
 pickled forests -- the marker is never written and each is one CheckpointError line.  A file
@@ -25,6 +25,7 @@ from orbcatch.errors import CheckpointError
 from orbcatch.experiment.checkpoint import MAGIC, from_plain, load_checkpoint, save_checkpoint, to_plain
 from orbcatch.fitted_q.trees import ArrayForest, ensemble_mean, extra_trees, forest_arrays
 from orbcatch.registry import load_agent
+from orbcatch.tools.debug import q_value_video
 from orbcatch.tools.evaluate import evaluate_checkpoint
 from orbcatch.tools.play_vs_agent import play_vs_agent
 from orbcatch.training import train
@@ -77,10 +78,11 @@ def loaders(compose_cfg, path: Path):
         "resume": lambda: train(compose_cfg(["experiment=cartpole_dqn", f"resume={path}", "progress=false"])),
         "play_vs_agent": lambda: play_vs_agent(str(path), episodes=1, player="keyboard"),
         "load_agent": lambda: load_agent(load_checkpoint(path), torch.device("cpu")),
+        "debug": lambda: q_value_video(str(path), path.parent / "q_values.gif", steps=5),
     }
 
 
-@pytest.mark.parametrize("loader", ["evaluate", "resume", "play_vs_agent", "load_agent"])
+@pytest.mark.parametrize("loader", ["evaluate", "resume", "play_vs_agent", "load_agent", "debug"])
 def test_a_pickled_old_format_file_runs_no_code_in_any_loader(tmp_path, loader, compose_cfg):
     marker, crafted = tmp_path / "marker", tmp_path / "evil.pt"
     torch.save({"format": "orbcatch-checkpoint-v1", "config": {}, "x": WritesMarker(marker)}, crafted)
@@ -89,7 +91,7 @@ def test_a_pickled_old_format_file_runs_no_code_in_any_loader(tmp_path, loader, 
     assert not marker.exists() and "\n" not in str(err.value)
 
 
-@pytest.mark.parametrize("loader", ["evaluate", "resume", "play_vs_agent", "load_agent"])
+@pytest.mark.parametrize("loader", ["evaluate", "resume", "play_vs_agent", "load_agent", "debug"])
 def test_a_v2_file_with_a_pickled_object_is_refused_by_weights_only(tmp_path, loader, compose_cfg):
     marker = tmp_path / "marker"
     crafted = v2_file(tmp_path / "evil.pt", {"format": "orbcatch-checkpoint-v2", "config": {}, "x": WritesMarker(marker)})
@@ -100,7 +102,7 @@ def test_a_v2_file_with_a_pickled_object_is_refused_by_weights_only(tmp_path, lo
 
 @pytest.mark.parametrize("target", ["builtins.open", "torch.load", "orbcatch.experiment.checkpoint.torch.load",
                                     "os.system"])
-@pytest.mark.parametrize("loader", ["evaluate", "resume", "play_vs_agent", "load_agent"])
+@pytest.mark.parametrize("loader", ["evaluate", "resume", "play_vs_agent", "load_agent", "debug"])
 def test_a_stored_config_cannot_choose_what_is_built(tmp_path, dqn_run, loader, target, compose_cfg):
     state = load_checkpoint(dqn_run)
     state.pop("path")

@@ -34,6 +34,7 @@ import numpy as np
 
 import orbcatch  # noqa: F401  (registers orbcatch/OrbCatch-v0)
 from orbcatch.envs.physics import BASKET_FLOOR_GAP, BASKET_HEIGHT, WALL_THICKNESS
+from orbcatch.errors import ConfigError
 
 ENV_ID = "orbcatch/OrbCatch-v0"
 RIM_Y = BASKET_FLOOR_GAP + BASKET_HEIGHT  # top of the basket's side walls
@@ -197,7 +198,7 @@ def make_policy(name: str, seed: int = 0, frame_skip: int = 4) -> Callable[[gym.
         return random_policy(seed)
     if name == "noop":
         return lambda env: 0
-    raise ValueError(f"unknown policy {name!r}; allowed: expert, expert_cue, random, noop")
+    raise ConfigError(f"unknown policy {name!r}; allowed: expert, expert_cue, random, noop")
 
 
 def play_episode(env: gym.Env, policy: Callable[[gym.Env], int], seed: int, frame_skip: int = 4,

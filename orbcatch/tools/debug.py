@@ -24,9 +24,9 @@ from orbcatch.experiment.video import write_video
 from orbcatch.registry import load_agent
 
 
-def _config(checkpoint: str | None, overrides: list[str]):
+def _config(checkpoint: str | None, overrides: list[str], trusted: tuple[str, ...] = ()):
     if checkpoint:
-        return OmegaConf.create(load_checkpoint(checkpoint)["config"])
+        return OmegaConf.create(load_checkpoint(checkpoint, trusted=trusted)["config"])
     return compose_config(overrides)
 
 
@@ -45,9 +45,11 @@ def stack_png(cfg: Any, out: str | Path, steps: int = 12, seed: int = 0) -> Path
     return save_png(grid, out)
 
 
-def q_value_video(checkpoint: str, out: str | Path, seed: int = 1_000_000, steps: int = 300) -> dict[str, Any]:
-    """One greedy evaluation episode of a checkpoint, Q-values beside every frame."""
-    state = load_checkpoint(checkpoint)
+def q_value_video(checkpoint: str, out: str | Path, seed: int = 1_000_000, steps: int = 300,
+                  trusted: tuple[str, ...] = ()) -> dict[str, Any]:
+    """One greedy evaluation episode of a checkpoint, Q-values beside every frame.
+    ``trusted``: dotted paths outside orbcatch.* the checkpoint's config may build."""
+    state = load_checkpoint(checkpoint, trusted=trusted)
     agent, cfg = load_agent(state, torch.device("cpu"))
     act = agent.act
     if not hasattr(agent, "q_values"):
@@ -67,10 +69,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", default=None)
     parser.add_argument("--seed", type=int, default=None)
     parser.add_argument("--steps", type=int, default=None)
+    parser.add_argument("--trust", nargs="*", default=[], help="dotted paths outside orbcatch.* the checkpoint may build")
     args = parser.parse_args(argv)
+    trusted = tuple(args.trust)
     try:
         if args.mode == "frames":
-            path = stack_png(_config(args.checkpoint, args.overrides), args.out or "outputs/frame_stack.png",
+            path = stack_png(_config(args.checkpoint, args.overrides, trusted), args.out or "outputs/frame_stack.png",
                              args.steps or 12, args.seed or 0)
             print(f"wrote {path}")
         else:
@@ -78,9 +82,9 @@ def main(argv: list[str] | None = None) -> int:
                 parser.error("video needs --checkpoint (a trained run)")
             out = args.out or "outputs/q_values.gif"
             result = q_value_video(args.checkpoint, out, 1_000_000 if args.seed is None else args.seed,
-                                   args.steps or 300)
+                                   args.steps or 300, trusted)
             print(f"wrote {out}: game score {result['return_mean']:.2f}")
-    except (OrbCatchError, ValueError, ImportError) as err:
+    except (OrbCatchError, ImportError) as err:  # the user's mistakes; a bug keeps its traceback
         parser.exit(2, f"error: {err}\n")
     return 0
 

@@ -18,6 +18,7 @@ import imageio.v2 as imageio
 
 import orbcatch
 import orbcatch.envs
+from orbcatch.errors import ConfigError, OrbCatchError
 from orbcatch.experiment.video import write_video
 
 POLICIES = ("random", "left", "noop")
@@ -27,7 +28,7 @@ def record(level: int | str, out: str | Path, steps: int = 400, seed: int = 0,
            policy: str = "random", render_size: tuple[int, int] | None = None) -> dict:
     """Run one episode (at most ``steps`` steps) of ``policy`` and write it to ``out``."""
     if policy not in POLICIES:
-        raise ValueError(f"unknown policy {policy!r}; allowed: {list(POLICIES)}")
+        raise ConfigError(f"unknown policy {policy!r}; allowed: {list(POLICIES)}")
     env = gym.make(orbcatch.ENV_ID, level=level, obs_type="state", render_mode="rgb_array",
                    render_size=render_size)
     env.reset(seed=seed)
@@ -116,7 +117,7 @@ def main(argv: list[str] | None = None) -> None:
                   f"catches {info.get('catches')}, misses {info.get('misses')}")
         else:
             keyboard(level, args.seed, args.episodes)
-    except (ValueError, ImportError) as err:
+    except (OrbCatchError, ImportError) as err:  # the user's mistakes; a bug keeps its traceback
         parser.exit(2, f"error: {err}\n")
 
 

@@ -126,7 +126,7 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     try:
         play_vs_agent(args.checkpoint, args.episodes, args.seed, args.player, args.which, trusted=tuple(args.trust))
-    except (OrbCatchError, ValueError, ImportError) as err:
+    except (OrbCatchError, ImportError) as err:  # the user's mistakes; a bug keeps its traceback
         parser.exit(2, f"error: {err}\n")
 
 
