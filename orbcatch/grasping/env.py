@@ -134,6 +134,7 @@ class GraspEnv(gym.Env):
             self.tried, self.last = 1, result
             info = {"n_contacts": result.n_contacts, "quality": result.quality, "shift": result.shift,
                     "rotation": result.rotation, "net_force": result.net_force, "lift_torque": result.lift_torque,
+                    "offset": result.offset,
                     "stable": result.quality > 0, "grasp": tuple(int(v) for v in self.pose)}
             return self._obs(), grasp_reward(result), True, False, info
         kind, sign = name[:-1], 1 if name[-1] == "+" else -1

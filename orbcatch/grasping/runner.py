@@ -16,8 +16,12 @@ from pathlib import Path
 from typing import Any
 
 from orbcatch.errors import ConfigError
+from orbcatch.grasping.cascade import run_cascade
 from orbcatch.grasping.env import GraspEnv
 from orbcatch.grasping.hand import HANDS, Hand
+from orbcatch.grasping.partition import run_partition
+from orbcatch.grasping.search import run_search
+from orbcatch.grasping.self_evaluative import run_self_evaluative
 from orbcatch.grasping.shapes import OBJECTS
 
 META = ("family", "name", "_target_", "id")
@@ -26,9 +30,11 @@ EXPERIMENTS: dict[str, dict[str, Any]] = {  # agent.name -> its fields and defau
     "grasp_search": {**TD, "beta": 0.95, "cutoff": True, "episodes": 800, "max_steps": 30, "compare": True},
     "grasp_partition": {"alpha": 0.5, "gamma": 0.9, "epsilon": 0.1, "episodes": 300, "max_steps": 200,
                         "eval_starts": 50},
-    "grasp_self_evaluative": {**TD, "epsilon": 0.1, "lambda_": 0.0, "episodes": 400, "max_steps": 60},
-    "grasp_cascade": {**TD, "epsilon": 0.1, "lambda_": 0.0, "episodes": 300, "max_steps": 300, "stages": 3,
-                      "exploration": "greedy"},
+    "grasp_self_evaluative": {"alpha": 0.5, "gamma": 0.9, "epsilon": 0.1, "episodes": 1500, "max_steps": 60,
+                              "eval_starts": 30},
+    "grasp_cascade": {"alpha": 0.5, "gamma": 0.9, "epsilon": 0.1, "episodes": 200, "max_steps": 400, "stages": 3,
+                      "exploration": "interval", "compare_exploration": True, "finest_cm": 0.25, "finest_rad": 0.025,
+                      "eval_starts": 30},
 }
 RANGES = {"alpha": (0.0, 1.0, False), "gamma": (0.0, 1.0, True), "lambda_": (0.0, 1.0, True),
           "epsilon": (0.0, 1.0, True), "beta": (0.0, 1.0, True), "mu": (0.0, 5.0, True), "mu_table": (0.0, 5.0, True)}
@@ -36,7 +42,9 @@ CHOICES = {"method": ("sarsa", "watkins"), "trace": ("replacing", "accumulating"
            "object": tuple(OBJECTS), "obs_type": ("grid", "state", "pixels"), "start": ("random", "centre"),
            "exploration": ("greedy", "randomized", "interval")}
 POSITIVE_INTS = ("episodes", "max_steps", "n_xy", "n_theta", "n_spread", "image_size", "stages", "eval_starts")
-POSITIVE = ("step_cm", "table_size", "opening", "goal_cm", "goal_deg")
+POSITIVE = ("step_cm", "table_size", "opening", "finest_cm", "finest_rad")
+RUNNERS = {"grasp_search": run_search, "grasp_partition": run_partition, "grasp_self_evaluative": run_self_evaluative,
+           "grasp_cascade": run_cascade}
 ENV_FIELDS = [p for p in inspect.signature(GraspEnv).parameters if p != "render_mode"]
 
 
@@ -60,7 +68,7 @@ def check_value(group: str, key: str, value: Any) -> None:
         raise ConfigError(f"{where}: must be a positive integer")
     if key in POSITIVE and not (is_num and value > 0):
         raise ConfigError(f"{where}: must be a positive number")
-    if key in ("cutoff", "compare", "cache") and not isinstance(value, bool):
+    if key in ("cutoff", "compare", "cache", "compare_exploration") and not isinstance(value, bool):
         raise ConfigError(f"{where}: allowed values are true, false")
 
 
@@ -97,35 +105,16 @@ def validate(cfg: Any) -> tuple[str, dict[str, Any], dict[str, Any]]:
     return name, params, env_kwargs
 
 
-def _runners() -> dict[str, Any]:
-    from orbcatch.grasping.search import run_search
-
-    runners: dict[str, Any] = {"grasp_search": run_search}
-    try:
-        from orbcatch.grasping.partition import run_partition
-        runners["grasp_partition"] = run_partition
-        from orbcatch.grasping.self_evaluative import run_self_evaluative
-        runners["grasp_self_evaluative"] = run_self_evaluative
-        from orbcatch.grasping.cascade import run_cascade
-        runners["grasp_cascade"] = run_cascade
-    except ImportError:  # pragma: no cover - while the package grows
-        pass
-    return runners
-
-
 def run_grasping(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
     """Run one grasp experiment; return (and write to ``run_dir/eval.json``) its summary."""
     name, params, env_kwargs = validate(cfg)
-    runners = _runners()
-    if name not in runners:
-        raise ConfigError(f"agent.name = {name!r} is not built yet; allowed: {', '.join(runners)}")
     seed = int(cfg.get("seed", 0) or 0)
     eval_cfg = cfg.get("eval", None) or {}
     eval_episodes, eval_seed = int(eval_cfg.get("episodes", 10)), int(eval_cfg.get("seed", seed + 1_000_000))
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)  # after every check: a refused run leaves no directory
     start = time.perf_counter()
-    outcome = runners[name](env_kwargs, params, seed, eval_episodes, eval_seed)
+    outcome = RUNNERS[name](env_kwargs, params, seed, eval_episodes, eval_seed)
     summary = {**outcome.summary, "seed": seed, "env": env_kwargs, "params": params,
                "wall_seconds": time.perf_counter() - start}
     for stem, fig in outcome.figures.items():

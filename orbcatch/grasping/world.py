@@ -51,6 +51,7 @@ class GraspResult:
     rotation: float                  # rad the object turned while closing
     net_force: float                 # |sum of contact forces on the fingers| (N): the F/T sensor's force
     lift_torque: float               # m g d: the wrist torque lifting off the centre of gravity (N cm)
+    offset: float = 0.0              # d: cm from the palm centre to the object's centre of gravity
     points: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))   # (k, 2) world contact points
     normals: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (k, 2) inward unit normals
     frames: list = field(default_factory=list)  # snapshots (object pose, finger positions) for rendering
@@ -107,7 +108,8 @@ def simulate_grasp(spec: ObjectSpec, object_pose: tuple[float, float, float], ha
         fingers.append(finger)
         finger_shapes.append(shape)
     if any(os.point_query(f.position).distance < hand.finger_radius for f in fingers for os in obj_shapes):
-        return GraspResult(False, 0, 0.0, 0.0, 0.0, 0.0, body.mass * G * float(np.hypot(*(start_cog - hand_pose[:2]))),
+        d = float(np.hypot(*(start_cog - np.asarray(hand_pose[:2]))))
+        return GraspResult(False, 0, 0.0, 0.0, 0.0, 0.0, body.mass * G * d, d,
                            frames=[_snapshot(body, fingers)] if record_every else [])
     steps = int(np.ceil(hand.opening * 1.1 / hand.close_speed / DT)) + physics.settle_steps
     frames = []
@@ -132,9 +134,9 @@ def simulate_grasp(spec: ObjectSpec, object_pose: tuple[float, float, float], ha
     local = np.array([rotate(-body.angle, p - cog) for p in pts]).reshape(-1, 2)
     local_n = np.array([rotate(-body.angle, n) for n in nrm]).reshape(-1, 2)
     quality = ferrari_canny_epsilon(local, local_n, physics.mu, spec.radius) if len(pts) >= 2 else 0.0
-    return GraspResult(True, len(pts), quality, float(np.hypot(*(cog - start_cog))),
-                       float(body.angle - start_angle), float(np.hypot(*net)),
-                       body.mass * G * float(np.hypot(*(cog - np.array(palm.position)))), pts, nrm, frames)
+    d = float(np.hypot(*(cog - np.array(palm.position))))
+    return GraspResult(True, len(pts), quality, float(np.hypot(*(cog - start_cog))), float(body.angle - start_angle),
+                       float(np.hypot(*net)), body.mass * G * d, d, pts, nrm, frames)
 
 
 def _snapshot(body: pymunk.Body, fingers: list[pymunk.Body]) -> tuple:
