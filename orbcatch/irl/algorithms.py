@@ -39,9 +39,10 @@ def projection(mdp: MDP, phi: np.ndarray, demos: Demonstrations, *, gamma: float
 
 
 def maxent(mdp: MDP, phi: np.ndarray, demos: Demonstrations, *, gamma: float = 0.99, lr: float = 0.1,
-           iterations: int = 200, horizon: int = 100) -> Learned:
-    """Ziebart et al. (2008): maximum-entropy paths, gradient ascent on the demonstrations' likelihood."""
-    result = maxent_irl(mdp, phi, demos, lr=lr, iterations=iterations, horizon=horizon)
+           iterations: int = 200, horizon: int = 100, causal: bool = False) -> Learned:
+    """Ziebart et al. (2008): maximum-entropy paths, gradient ascent on the demonstrations' likelihood
+    (``causal``: the causal-entropy backup of Ziebart 2010)."""
+    result = maxent_irl(mdp, phi, demos, lr=lr, iterations=iterations, horizon=horizon, causal=causal)
     return result.reward, {"gradient_norm": result.gradient_norms}
 
 

@@ -19,8 +19,10 @@ horizon of T steps (written here in logs, so that exp() cannot overflow):
 * **forward pass** ("state frequencies"): ``D_{s, 0}`` = the demonstrations' start states,
   ``D_{s', t+1} = sum_{s, a} D_{s, t} pi_t(a | s) P(s' | s, a)``, and ``D_s = sum_t D_{s, t}``.
 
-The 2008 backup takes log E_P[Z] over successors; the causal-entropy form (Ziebart 2010, the
-``imitation`` library's MCE IRL) takes E_P[log Z].  They agree on deterministic worlds.
+The 2008 backup takes log E_P[Z] over successors: on a stochastic world it trusts lucky
+outcomes (a path's probability counts the dynamics' luck as the agent's choice).  The
+causal-entropy form (Ziebart 2010, the ``imitation`` library's MCE IRL) takes E_P[log Z]
+(``causal=True``).  They agree on deterministic worlds.
 """
 
 from __future__ import annotations
@@ -51,20 +53,29 @@ def start_distribution(demos: Demonstrations) -> np.ndarray:
     return start / start.sum()
 
 
-def backward_pass(mdp: MDP, reward: np.ndarray, horizon: int) -> np.ndarray:
-    """The local action probabilities ``pi_t(a | s)`` for t = 0 .. T-2, (T-1, S, A).  Each step
-    shifts log Z by its maximum before exp(), so the matrix product cannot overflow."""
+def backward_pass(mdp: MDP, reward: np.ndarray, horizon: int, causal: bool = False) -> np.ndarray:
+    """The local action probabilities ``pi_t(a | s)`` for t = 0 .. T-2, (T-1, S, A).
+
+    ``causal=False``: Algorithm 1 of the 2008 paper, ``log Z_a = r(s) + log sum_k P_k Z_k``;
+    ``causal=True``: the causal-entropy backup (Ziebart 2010), ``log Z_a = r(s) + sum_k P_k log Z_k``
+    (the soft Bellman backup; what the ``imitation`` library's MCE IRL computes).  The 2008 form
+    shifts log Z by its maximum before exp(), so the product cannot overflow."""
     S, A = mdp.n_states, mdp.n_actions
     P = mdp.P.reshape(S * A, S)
     live = ~mdp.terminal
     log_Zs = np.where(live, reward, 0.0)  # t = T-1
     policies = np.empty((max(horizon - 1, 0), S, A))
     for t in range(horizon - 2, -1, -1):
-        top = log_Zs.max()
-        Za = (P @ np.exp(log_Zs - top)).reshape(S, A) * np.exp(reward)[:, None]  # Z_a / e^top, (S, A)
-        Zs = Za.sum(axis=1)  # (S,)
+        if causal:
+            log_Za = reward[:, None] + (P @ log_Zs).reshape(S, A)  # (S, A)
+        else:
+            top = log_Zs.max()
+            log_Za = reward[:, None] + np.log((P @ np.exp(log_Zs - top)).reshape(S, A)) + top
+        top_a = log_Za.max(axis=1, keepdims=True)
+        Za = np.exp(log_Za - top_a)  # (S, A), scaled per state
+        Zs = Za.sum(axis=1)
         policies[t] = Za / Zs[:, None]
-        log_Zs = np.where(live, np.log(Zs) + top, 0.0)
+        log_Zs = np.where(live, np.log(Zs) + top_a[:, 0], 0.0)
     return policies
 
 
@@ -80,7 +91,7 @@ def forward_pass(mdp: MDP, policies: np.ndarray, start: np.ndarray) -> np.ndarra
 
 
 def maxent_irl(mdp: MDP, phi: np.ndarray, demos: Demonstrations, *, lr: float = 0.1, iterations: int = 200,
-               horizon: int | None = None) -> MaxEntResult:
+               horizon: int | None = None, causal: bool = False) -> MaxEntResult:
     """Gradient ascent on the log-likelihood of the demonstrations over a horizon of T states.
 
     ``horizon`` defaults to the longest demonstration.  A horizon longer than the demonstrations
@@ -94,7 +105,7 @@ def maxent_irl(mdp: MDP, phi: np.ndarray, demos: Demonstrations, *, lr: float = 
     result = MaxEntResult(phi @ theta, theta)
     for _ in range(iterations):
         reward = phi @ theta
-        D = forward_pass(mdp, backward_pass(mdp, reward, T), start)
+        D = forward_pass(mdp, backward_pass(mdp, reward, T, causal), start)
         grad = f_tilde - D @ phi  # eq. 6
         theta = theta + lr * grad
         result.gradient_norms.append(float(np.linalg.norm(grad)))
