@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 from hydra.errors import MissingConfigException
+from omegaconf import OmegaConf
 
 from orbcatch.config.build import env_factory, env_kwargs, q_network
 from orbcatch.errors import ConfigError
@@ -217,6 +218,29 @@ def test_a_resumed_curriculum_goes_on_at_its_last_level(tmp_path, compose_cfg):
     train(compose_cfg(overrides + ["total_steps=600", f"resume={tmp_path}"]))
     history = json.loads((tmp_path / "eval.json").read_text())["history"]
     assert history[:2] == first and history[2]["level"] == 5  # on at level 5, not back at level 1
+
+
+def test_a_curriculum_can_grow_one_field_of_a_level(tmp_path, compose_cfg, scalars):
+    stages = [{"base": 2, "max_orbs": 1}, {"base": 2, "max_orbs": 2}, 2]
+    overrides = ["experiment=level2_orbs", "agent.learning_starts=100", "agent.buffer_size=1000", "total_steps=600",
+                 "eval.every_steps=200", "eval.episodes=2", "eval.epsilon=1.0", "eval.video=false",
+                 "checkpoint.every_steps=0", "progress=false", "torch_threads=1", "env.max_episode_steps=300",
+                 "curriculum.promote_at=0.01"]
+    cfg = compose_cfg(overrides, tmp_path)
+    assert OmegaConf.to_container(cfg.curriculum.levels) == stages
+    train(cfg)
+    history = json.loads((tmp_path / "eval.json").read_text())["history"]
+    # random play (eval epsilon 1) catches >= 1% in 300 steps: promoted after every evaluation
+    assert [h["level"] for h in history[:3]] == stages and all(h["catch_rate"] >= 0.01 for h in history[:2])
+    stage_log = [v for _, v in scalars(tmp_path, "charts/curriculum_stage")]
+    assert stage_log[:2] == [2.0, 3.0] and set(stage_log[2:]) <= {3.0}
+
+
+def test_a_curriculum_stage_with_a_bad_field_is_refused_naming_it(tmp_path, compose_cfg):
+    with pytest.raises(ConfigError, match=r"curriculum.levels\[1\]: LevelSpec 'level2': max_orbs = 0 is out of range"):
+        train(compose_cfg(["experiment=level2_orbs", "curriculum.levels=[{base:2,max_orbs:1},{base:2,max_orbs:0}]",
+                           "progress=false"], tmp_path))
+    assert not list(tmp_path.iterdir())
 
 
 def test_curriculum_with_an_unknown_level_is_refused(tmp_path, compose_cfg):
