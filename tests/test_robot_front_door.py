@@ -17,6 +17,8 @@ HOVER = ["env=robot_helicopter", "agent=robot_pegasus_hover", "env.pilot_seconds
          "agent.budget=6", "agent.scenarios=2", "eval.episodes=1", "eval.video=false"]
 CRAWLER = ["env=robot_crawler", "agent=robot_crawler_q_learning", "agent.episodes=3", "agent.episode_moves=20",
            "agent.eval_moves=8", "eval.episodes=1"]
+CAR = ["env=robot_car", "agent=robot_pegasus_steering", "agent.budget=3", "agent.scenarios=2", "agent.views=50",
+       "env.seconds=2.0", "eval.episodes=2"]
 
 
 def test_every_robot_config_composes(compose_cfg):
@@ -53,6 +55,13 @@ def test_crawler_writes_a_run_directory(tmp_path, compose_cfg):
     assert (tmp_path / "crawler.gif").is_file()
 
 
+def test_obstacle_avoidance_writes_a_run_directory(tmp_path, compose_cfg):
+    train(compose_cfg(CAR, tmp_path))
+    result = json.loads((tmp_path / "eval.json").read_text())
+    assert set(result["runs"]) == {"found", "hand_written"} and len(result["policy"]) == 6
+    assert 0 <= result["return_mean"] <= 10.0 and (tmp_path / "car.png").is_file()
+
+
 BAD = [
     (GAIT + ["env.start_gait=[0.04,0,0,0.04,0,0.5,0.06,0,0.3,0.3,5.0,0.6]"],
      "env.start_gait.period = 5.0 is out of its physical range; allowed: [0.25, 1]"),
@@ -63,13 +72,15 @@ BAD = [
     (GAIT + ["agent.t=0"], "agent.t = 0 is out of range; allowed: an integer >= 1"),
     (GAIT + ["agent.budget=10"], "agent.budget = 10 is less than one iteration (45 evaluations)"),
     (GAIT + ["+agent.lr=0.1"], "agent.lr: not a field of agent=kohl_stone; allowed fields: budget, eps, eta, t"),
-    (GAIT + ["env=robot_helicopter"], "agent.name = 'kohl_stone' does not run on env=helicopter"),
+    (["env=robot_helicopter", "agent=robot_kohl_stone"], "agent.name = 'kohl_stone' does not run on env=helicopter"),
     (HOVER + ["agent.scenarios=0"], "agent.scenarios = 0 is out of range; allowed: an integer >= 1"),
     (HOVER + ["agent.noise=sometimes"], "agent.noise = 'sometimes'; allowed: pegasus, fresh"),
     (HOVER + ["agent.optimiser=newton"], "agent.optimiser = 'newton'; allowed: finite_difference, hill_climbing"),
     (HOVER + ["agent.sigma=-1"], "agent.sigma = -1 is out of range"),
     (CRAWLER + ["agent.alpha=1.5"], "agent.alpha = 1.5 is out of range"),
     (CRAWLER + ["env.n_angles=1"], "env.n_angles = 1 is out of range"),
+    (CAR + ["agent.scenarios=0"], "agent.scenarios = 0 is out of range; allowed: an integer >= 1"),
+    (CAR + ["env.density=-1"], "env.density = -1 is out of range"),
 ]
 
 

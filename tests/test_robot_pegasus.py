@@ -8,7 +8,14 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 from orbcatch.robots.helicopter import DT, HelicopterEnv, hover_reward
-from orbcatch.robots.hover_control import GAIN_HIGH, PILOT_GAINS, fly, hover_action, pilot_data, position_error
+from orbcatch.robots.hover_control import (
+    GAIN_HIGH,
+    PILOT_GAINS,
+    fly,
+    hover_action,
+    pilot_data,
+    position_error,
+)
 from orbcatch.robots.hover_search import model_rollout, search, true_rollout
 from orbcatch.robots.lwlr import LWLR, LearnedHelicopter
 from orbcatch.robots.pegasus import FreshNoise, Pegasus, Scenarios, finite_difference_ascent

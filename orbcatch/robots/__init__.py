@@ -11,6 +11,7 @@ ENV_IDS = {
     "orbcatch/RobotQuadruped-v0": ("orbcatch.robots.quadruped:QuadrupedEnv", 150),
     "orbcatch/RobotHelicopter-v0": ("orbcatch.robots.helicopter:HelicopterEnv", 500),
     "orbcatch/RobotCrawler-v0": ("orbcatch.robots.crawler:CrawlerEnv", 200),
+    "orbcatch/RobotCar-v0": ("orbcatch.robots.car:CarEnv", 300),
 }
 
 for _id, (_entry, _steps) in ENV_IDS.items():

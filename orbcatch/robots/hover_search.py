@@ -14,8 +14,14 @@ import numpy as np
 from orbcatch.robots.helicopter import HelicopterEnv, draw_start, hover_reward
 from orbcatch.robots.hover_control import GAIN_HIGH, hover_action
 from orbcatch.robots.lwlr import LearnedHelicopter
-from orbcatch.robots.pegasus import FreshNoise, Pegasus, Rollout, Scenarios, finite_difference_ascent, \
-    random_hill_climbing
+from orbcatch.robots.pegasus import (
+    FreshNoise,
+    Pegasus,
+    Rollout,
+    Scenarios,
+    finite_difference_ascent,
+    random_hill_climbing,
+)
 
 STATE_CAP = 50.0  # a diverging model flight is held here, so that returns stay finite
 

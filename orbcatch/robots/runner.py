@@ -61,8 +61,9 @@ def tasks() -> dict[str, Task]:
     from orbcatch.robots.crawler_task import CRAWLER
     from orbcatch.robots.gait_task import GAIT
     from orbcatch.robots.hover_task import HOVER
+    from orbcatch.robots.obstacle_task import CAR
 
-    return {"quadruped": GAIT, "helicopter": HOVER, "crawler": CRAWLER}
+    return {"quadruped": GAIT, "helicopter": HOVER, "crawler": CRAWLER, "car": CAR}
 
 
 def run_robot(cfg: Any, run_dir: Path | str) -> dict[str, Any]:
