@@ -60,6 +60,8 @@ def base_cfg(compose_cfg):
     ("env.table_size=15", "wider than the table (env.table_size = 15"),
     ("agent.method=q", "agent.method = 'q': allowed values are sarsa, watkins"),
     ("agent.betta=0.9", "agent.betta: not a field of grasp_search"),
+    ("env.obs_type=pixels", "env.obs_type = 'pixels': the grasp learners read the pose grid"),
+    ("agent.name=grasp_dance", "agent.name = 'grasp_dance': allowed grasp experiments are grasp_search"),
 ])
 def test_bad_input_is_one_line_before_any_work(override, message, tmp_path, base_cfg):
     run_dir = tmp_path / "run"

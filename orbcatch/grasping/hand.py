@@ -71,7 +71,7 @@ class Hand:
 
 
 def to_world(pose: tuple[float, float, float], local: np.ndarray) -> np.ndarray:
-    """A hand-frame point (or direction, with the translation left out by the caller) in the world."""
+    """A hand-frame (or object-frame) point in the world, for the frame's pose ``(x, y, theta)``."""
     x, y, th = pose
     c, s = np.cos(th), np.sin(th)
     return np.array([x + c * local[0] - s * local[1], y + s * local[0] + c * local[1]])

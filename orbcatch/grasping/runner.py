@@ -95,6 +95,9 @@ def validate(cfg: Any) -> tuple[str, dict[str, Any], dict[str, Any]]:
             raise ConfigError(f"env.{key}: not a field of the grasp world; allowed fields: {', '.join(ENV_FIELDS)}")
         if value is not None:
             check_value("env", key, value)
+    if env_kwargs.get("obs_type", "grid") != "grid":
+        raise ConfigError(f"env.obs_type = {env_kwargs['obs_type']!r}: the grasp learners read the pose grid; "
+                          "allowed: grid (state and pixels are for gym.make('orbcatch/Grasp-v0', ...))")
     defaults = {p.name: p.default for p in inspect.signature(GraspEnv).parameters.values()}
     width = Hand(env_kwargs.get("hand", defaults["hand"]), opening=env_kwargs.get("opening", defaults["opening"])).width
     table = env_kwargs.get("table_size", defaults["table_size"])

@@ -134,7 +134,10 @@ class SelfEvaluativeGrasping:
 
 
 def run_self_evaluative(env_kwargs: dict, params: dict, seed: int, eval_episodes: int, eval_seed: int):
-    """``agent=grasp_self_evaluative``: one learner vs two learners on the same object and starts."""
+    """``agent=grasp_self_evaluative``: one learner vs two learners on the same object and starts.
+
+    Always the parallel gripper with 1 cm steps (the slides' setting), whatever ``env.hand`` and
+    ``env.step_cm`` say; the object, ``n_xy``, ``n_theta`` and the materials come from the env config."""
     from orbcatch.grasping.display import closing_frames, line_figure
     from orbcatch.grasping.outcome import Outcome
 

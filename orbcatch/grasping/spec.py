@@ -19,4 +19,9 @@ class GraspSpec:
     check: Callable[[Any], None] | None = None
 
 
-SPEC = GraspSpec(run=run_grasping, check=lambda cfg: validate(cfg) and None)
+def check(cfg: Any) -> None:
+    """Every field of ``cfg.agent`` and ``cfg.env``, before any work (``ConfigError``: one line)."""
+    validate(cfg)
+
+
+SPEC = GraspSpec(run=run_grasping, check=check)
