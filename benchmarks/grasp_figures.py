@@ -22,6 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 RUNS = [  # (image stem, env, agent, figure file, extra overrides)
     ("search_mug", "grasp_mug", "grasp_search", "search.png", []),
     ("search_telephone", "grasp_telephone", "grasp_search", "search.png", []),
+    ("search_mug_n6", "grasp_mug", "grasp_search", "search.png", ["env.n_xy=6"]),
     ("partition", "grasp_bar", "grasp_partition", "partition.png", []),
     ("self_evaluative", "grasp_box", "grasp_self_evaluative", "self_evaluative.png", []),
     ("cascade", "grasp_box", "grasp_cascade", "cascade.png", []),
