@@ -99,3 +99,23 @@ def test_the_table_grows_only_with_visited_states():
 def test_out_of_range_parameters_are_refused(field, value):
     with pytest.raises(ValueError, match=field.rstrip("_").split("_")[-1]):
         TDLambdaControl(1, **{field: value})
+
+
+class Chain2(Chain):
+    action_space = gym.spaces.Discrete(2)  # both actions go forward
+
+
+@pytest.mark.parametrize(("method", "q0"), [("sarsa", 1.0), ("watkins", 0.1)])
+def test_watkins_cuts_the_traces_after_an_exploratory_action(method, q0):
+    """Q(s, 0) = 0.1, Q(s, 1) = 0 at the start; the actions taken are 0, 1 (exploratory), 0; alpha = gamma =
+    lambda = 1. Sarsa: deltas -0.1, 0.1, 0.9 all reach (s0, 0): 0.1 - 0.1 + 0.1 + 0.9 = 1.0. Watkins: delta 0
+    at s0 (target max Q(s1) = 0.1), then the exploratory a' = 1 clears the traces: Q(s0, 0) stays 0.1, and
+    (s1, 1), (s2, 0) both end at 1.0."""
+    learner = TDLambdaControl(2, alpha=1.0, gamma=1.0, lambda_=1.0, method=method, cutoff_beta=None)
+    for s in range(3):
+        learner.table.row((s,))[0] = 0.1
+    script = iter([0, 1, 0, 0])
+    learner.table.epsilon_greedy = lambda s, epsilon, rng: next(script)
+    learner.episode(Chain2(), np.random.default_rng(0))
+    assert learner.table.value((0,), 0) == pytest.approx(q0)
+    assert (learner.table.value((1,), 1), learner.table.value((2,), 0)) == pytest.approx((1.0, 1.0))
