@@ -3,8 +3,8 @@
     python -m benchmarks.profile_loop experiment=cartpole_dqn model.hidden_sizes=[64,64] total_steps=20000
     python -m benchmarks.profile_loop env=level1 total_steps=8000 agent.learning_starts=1000
 
-Wraps ``DQNAgent.act / update_many / sync_target``, ``ReplayMemory.add / sample``, the vector
-env's ``step`` and ``Run``'s logging with ``perf_counter`` (no profiler overhead, unlike
+Wraps the agents' ``act / learn / update_many / sync_target``, ``ReplayMemory.add / sample``,
+the vector env's ``step`` and the run context's logging and evaluation with ``perf_counter`` (no profiler overhead, unlike
 cProfile, which inflates Python-heavy parts), runs ``benchmarks.job`` (our DQN, one torch thread)
 and prints seconds, calls and microseconds per env step and per call.
 """
@@ -22,19 +22,23 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import gymnasium as gym  # noqa: E402
-from orbcatch.experiment.run import Run  # noqa: E402
 
 from benchmarks import job  # noqa: E402
 from orbcatch.dqn.agent import DQNAgent  # noqa: E402
+from orbcatch.dqn.fast import FastDQNAgent  # noqa: E402
 from orbcatch.dqn.replay import ReplayMemory  # noqa: E402
+from orbcatch.experiment.context import RunContext  # noqa: E402
 
-PARTS = [(DQNAgent, "act"), (DQNAgent, "update_many"), (DQNAgent, "sync_target"), (DQNAgent, "__init__"),
-         (ReplayMemory, "add"), (ReplayMemory, "sample"), (gym.vector.SyncVectorEnv, "step"),
-         (Run, "tick"), (Run, "maybe_evaluate"), (Run, "log_episodes"), (Run, "log_learner")]
+PARTS = [(DQNAgent, "act"), (DQNAgent, "learn"), (FastDQNAgent, "learn"), (FastDQNAgent, "update_many"),
+         (DQNAgent, "sync_target"), (DQNAgent, "__init__"), (ReplayMemory, "add"), (ReplayMemory, "sample"),
+         (gym.vector.SyncVectorEnv, "step"), (RunContext, "tick"), (RunContext, "maybe_evaluate"),
+         (RunContext, "log_episodes"), (RunContext, "log_learner")]
 
 
 def timed(cls: type, name: str, seconds: dict, calls: collections.Counter) -> None:
-    original, key = getattr(cls, name), f"{cls.__name__}.{name}"
+    original, key = cls.__dict__.get(name), f"{cls.__name__}.{name}"
+    if original is None:  # inherited: the base class's wrapper times it
+        return
 
     def wrapper(*args, **kwargs):
         start = time.perf_counter()

@@ -80,3 +80,17 @@ def test_quick_mode_runs_tree_based_fqi_beside_nfq(tmp_path):
     fits = report.read_csv(out / "nfq_fit.csv")
     assert {f["agent"] for f in fits} == {"nfq", "fqi_trees"}
     assert max(f["patterns"] for f in fits if f["agent"] == "fqi_trees") == 300
+
+
+def test_the_loop_profile_times_every_part_of_the_current_loop(capsys):
+    """benchmarks/profile_loop wraps the loop's parts by name: a renamed part must fail here."""
+    from benchmarks import profile_loop
+
+    profile_loop.main(["experiment=cartpole_dqn", "total_steps=600", "agent.learning_starts=100",
+                       "agent.gradient_steps=8", "agent.train_freq=64", "eval.every_steps=0", "eval.episodes=1"])
+    out = capsys.readouterr().out
+    calls = {line.split()[0]: int(line.split()[3]) for line in out.splitlines()[1:] if "calls" in line}
+    assert out.startswith("600 env steps")
+    assert calls["SyncVectorEnv.step"] == 600 and calls["ReplayMemory.add"] == 600
+    assert calls["FastDQNAgent.learn"] == calls["FastDQNAgent.update_many"] > 0  # the speed path ran
+    assert calls["RunContext.tick"] == 600 and calls["DQNAgent.act"] > 0
