@@ -146,3 +146,17 @@ def test_the_partition_learns_where_the_monolithic_learner_does_not():
     rows = run_partition({"object": "bar"}, dict(EXPERIMENTS["grasp_partition"]), 0, 10, 10**6).summary["compare"]
     assert rows["partition"]["success_rate"] >= 0.9 and rows["monolithic"]["success_rate"] < 0.5
     assert rows["partition"]["states_visited"] * 10 < rows["monolithic"]["states_visited"]
+
+
+def test_the_arm_cannot_move_into_its_obstacles():
+    from orbcatch.grasping.cascade import arm_blocked
+    from orbcatch.tabular.arm import Arm
+
+    arm = Arm()  # obstacle (1.0, 1.1, r 0.3): the arm stretched towards it at theta_1 = 47.7 deg hits it
+    assert arm_blocked(arm, np.array([np.arctan2(1.1, 1.0), 0.0])) and not arm_blocked(arm, np.array([0.1, 0.0]))
+    assert arm_blocked(arm, np.array([-0.1, 0.0]))  # past joint 1's limit
+    task, _ = arm_task()
+    task.position, task.target = np.array([np.arctan2(1.1, 1.0) - 0.3, 0.0]), np.zeros(2)
+    before = task.position.copy()
+    task.move(0, 0.3)  # theta_1 + 0.3: into the obstacle, refused
+    assert np.array_equal(task.position, before)

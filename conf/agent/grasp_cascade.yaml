@@ -1,7 +1,7 @@
 # The learner cascade (lecture 000, "Learner-Cascade"): n stages from coarse to fine discretisation vs one fine
 # learner, positioning the gripper over the object and the 2-joint arm of orbcatch/tabular/arm.py; exploration
 # greedy | randomized (epsilon-greedy) | interval (interval estimation).
-# python train.py env=grasp_box agent=grasp_cascade   (orbcatch/grasping/cascade.py; the env config is not used)
+# python train.py env=grasp_box agent=grasp_cascade   (orbcatch/grasping/cascade.py; of the env only the object is used)
 family: orbcatch.grasping.spec.SPEC
 name: grasp_cascade
 alpha: 0.5

@@ -8,8 +8,9 @@ when its goal bin ``(0, 0)`` is reached; the last stage's bin is the accuracy. A
 sees the whole window at the final resolution.
 
 Two positioning tasks share the code (:class:`PointTask`): the gripper's centre over the object's optical
-centre of gravity (cm, from the camera image), and the 2-joint arm of ``orbcatch/tabular/arm.py`` reaching a
-goal configuration (radians; its accuracy is the hand's distance to the goal in the workspace). Each learner
+centre of gravity (cm, from the camera image of the object at a random pose), and the 2-joint arm of
+``orbcatch/tabular/arm.py`` reaching a goal configuration among its obstacles (radians; a move into a
+K-obstacle is refused; the accuracy is the hand's distance to the goal in the workspace). Each learner
 is one-step Q-learning, reward 100 at its goal, with one of the exploration strategies of ``exploration.py``.
 """
 
@@ -23,6 +24,9 @@ import numpy as np
 from orbcatch.grasping.exploration import IntervalEstimate, choose
 from orbcatch.grasping.partition import GOAL_REWARD
 from orbcatch.grasping.qtable import DynamicQTable
+from orbcatch.grasping.render import Camera, object_mask, render
+from orbcatch.grasping.shapes import object_spec
+from orbcatch.grasping.vision import moments
 from orbcatch.tabular.arm import Arm
 
 MOVES = ((1, 0), (-1, 0), (0, 1), (0, -1))
@@ -30,40 +34,71 @@ MOVES = ((1, 0), (-1, 0), (0, 1), (0, -1))
 
 @dataclass
 class PointTask:
-    """A 2-D offset to drive to zero: ``offset = target - position``; ``error`` maps it to the accuracy."""
+    """A 2-D offset to drive to zero: ``offset = target - position``; ``error`` maps it to the accuracy.
+    ``blocked(p)``: a position the mover cannot enter (the arm's K-obstacles); such a move leaves it put."""
 
     window: float
     error: Callable[[np.ndarray, np.ndarray], float]  # (position, target) -> distance in the task's space
+    blocked: Callable[[np.ndarray], bool] = lambda p: False
     position: np.ndarray = None  # type: ignore[assignment]
     target: np.ndarray = None  # type: ignore[assignment]
 
     def reset(self, rng: np.random.Generator, target: np.ndarray) -> None:
         self.target = np.asarray(target, float)
-        self.position = self.target + rng.uniform(-self.window, self.window, size=2)
+        while True:
+            self.position = self.target + rng.uniform(-self.window, self.window, size=2)
+            if not self.blocked(self.position):
+                return
 
     def state(self, size: float, k: int) -> tuple[int, int]:
         d = (self.target - self.position) / size
         return (int(np.clip(np.round(d[0]), -k, k)), int(np.clip(np.round(d[1]), -k, k)))
 
     def move(self, a: int, step: float) -> None:
-        self.position = self.position + step * np.asarray(MOVES[a], float)
+        nxt = self.position + step * np.asarray(MOVES[a], float)
+        if not self.blocked(nxt):
+            self.position = nxt
 
     def accuracy(self) -> float:
         return self.error(self.position, self.target)
 
 
-def gripper_task(window: float = 8.0) -> tuple[PointTask, Callable[[np.random.Generator], np.ndarray]]:
-    """The gripper over the object: targets anywhere on the table's central square (cm)."""
-    return PointTask(window, lambda p, t: float(np.hypot(*(p - t)))), lambda rng: rng.uniform(-5, 5, size=2)
+def gripper_task(window: float = 8.0, obj: str = "L") -> tuple[PointTask, Callable[[np.random.Generator], np.ndarray]]:
+    """The gripper over the object: the target is the optical centre of gravity the camera sees of the
+    object at a random pose (cm)."""
+    spec, camera = object_spec(obj), Camera(84, 36.0)
+
+    def target(rng: np.random.Generator) -> np.ndarray:
+        pose = (float(rng.uniform(-5, 5)), float(rng.uniform(-5, 5)), float(rng.uniform(0, 2 * np.pi)))
+        return moments(object_mask(render(camera, spec, pose)), camera)[0]
+    return PointTask(window, lambda p, t: float(np.hypot(*(p - t)))), target
+
+
+def arm_blocked(arm: Arm, p: np.ndarray) -> bool:
+    """Configuration ``p`` puts a link into an obstacle (the K-obstacles of ``tabular/arm.py``, sampled
+    along the links the same way) or past joint 1's limits [0, pi]."""
+    if not 0.0 <= p[0] <= np.pi:
+        return True
+    elbow, hand = arm.joints(np.array(p[0]), np.array(p[1]))
+    u = np.linspace(0, 1, 20)[:, None]
+    points = np.concatenate([u * elbow, elbow + u * (hand - elbow)])
+    return any(bool((np.hypot(points[:, 0] - x, points[:, 1] - y) < r).any()) for x, y, r in arm.obstacles)
 
 
 def arm_task(window: float = 0.8) -> tuple[PointTask, Callable[[np.random.Generator], np.ndarray]]:
-    """The 2-joint arm: configurations (theta_1, theta_2), accuracy = the hand's workspace distance."""
+    """The 2-joint arm among its obstacles: configurations (theta_1, theta_2), accuracy = the hand's
+    workspace distance to the goal configuration's."""
     arm = Arm()
 
     def error(p: np.ndarray, t: np.ndarray) -> float:
         return float(np.hypot(*(arm.joints(p[0], p[1])[1] - arm.joints(t[0], t[1])[1])))
-    return PointTask(window, error), lambda rng: np.array([rng.uniform(0.5, 2.6), rng.uniform(-2.0, 2.0)])
+
+    def target(rng: np.random.Generator) -> np.ndarray:
+        while True:
+            t = np.array([rng.uniform(0.3, 2.8), rng.uniform(-2.5, 2.5)])
+            if not arm_blocked(arm, t):
+                return t
+    return PointTask(window, error, lambda p: arm_blocked(arm, p)), target
 
 
 class Cascade:
@@ -142,7 +177,9 @@ def run_cascade(env_kwargs: dict, params: dict, seed: int, eval_episodes: int, e
     from orbcatch.grasping.outcome import Outcome
 
     out, rows, panels = Outcome({}), {}, []
-    tasks = {"gripper": (gripper_task, 8.0, params["finest_cm"]), "arm": (arm_task, 0.8, params["finest_rad"])}
+    obj = env_kwargs.get("object", "box")
+    tasks = {"gripper": (lambda: gripper_task(8.0, obj), 8.0, params["finest_cm"]),
+             "arm": (arm_task, 0.8, params["finest_rad"])}
     strategies = ["greedy", "randomized", "interval"] if params["compare_exploration"] else [params["exploration"]]
     for name, (make, window, finest) in tasks.items():
         lines_acc, lines_ok = {}, {}
