@@ -57,6 +57,15 @@ class Senses:
             self.cache[key] = (glob, local)
         return self.cache[key]
 
+    def global_state(self) -> tuple:
+        return self.states()[0]
+
+    def local_state(self) -> tuple:
+        return self.states()[1]
+
+    def both(self) -> tuple:
+        return self.states()[0] + self.states()[1]
+
 
 def self_evaluation(env: GraspEnv, info: dict) -> tuple[float, float, bool]:
     """(camera reward, force/torque reward, success) of an executed grasp."""
@@ -103,11 +112,12 @@ class SelfEvaluativeGrasping:
                 learn: bool = True) -> dict:
         """One grasp attempt from the start pose of ``reset(seed)``; the self-evaluation's verdict."""
         self.env.reset(seed=seed)
-        glob = lambda: self.senses.states()[0]  # noqa: E731
-        local = lambda: self.senses.states()[1]  # noqa: E731
+        senses = self.senses
         if self.two:
-            s_pos, used = self._phase(self.position, glob, ["x+", "x-", "y+", "y-"], max_steps // 2, epsilon, rng, learn)
-            s_ori, used2 = self._phase(self.orientation, local, ["rot+", "rot-"], max_steps - used, epsilon, rng, learn)
+            s_pos, used = self._phase(self.position, senses.global_state, ["x+", "x-", "y+", "y-"], max_steps // 2,
+                                      epsilon, rng, learn)
+            s_ori, used2 = self._phase(self.orientation, senses.local_state, ["rot+", "rot-"], max_steps - used,
+                                       epsilon, rng, learn)
             if s_ori is None:
                 return {"grasped": False, "success": False, "steps": used + used2}
             info = self.env.step(self.env.actions.index("grasp"))[4]
@@ -117,8 +127,8 @@ class SelfEvaluativeGrasping:
                     q_update(self.position, s_pos, 4, r_ft, s_pos, True, self.alpha, self.gamma)
                 q_update(self.orientation, s_ori, 2, r_cam, s_ori, True, self.alpha, self.gamma)
             return {"grasped": True, "success": success, "steps": used + used2, "r_cam": r_cam, "r_ft": r_ft}
-        both = lambda: self.senses.states()[0] + self.senses.states()[1]  # noqa: E731
-        s, used = self._phase(self.single, both, ["x+", "x-", "y+", "y-", "rot+", "rot-"], max_steps, epsilon, rng, learn)
+        s, used = self._phase(self.single, senses.both, ["x+", "x-", "y+", "y-", "rot+", "rot-"], max_steps, epsilon,
+                              rng, learn)
         if s is None:
             return {"grasped": False, "success": False, "steps": used}
         info = self.env.step(self.env.actions.index("grasp"))[4]
