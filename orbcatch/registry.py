@@ -28,7 +28,6 @@ from orbcatch.experiment.checkpoint import CheckpointError
 from orbcatch.experiment.context import RunContext
 from orbcatch.fitted_q.build import check_fitted_q, nfq_agent
 from orbcatch.fitted_q.loop import train_nfq
-from orbcatch.robots.runner import run_robot
 from orbcatch.tabular.runner import run_tabular
 
 
@@ -63,7 +62,6 @@ AGENTS: dict[str, AgentSpec] = {
     "nfq": AgentSpec(check=check_fitted_q, train=train_nfq, build=nfq_agent),        # nfq, fqi_trees
     "sb3": AgentSpec(train=train_sb3_dqn, build=lambda cfg, shape, n, device: load_sb3_agent(cfg, device)),
     "tabular": AgentSpec(run=run_tabular),                                            # the lectures' DP and TD
-    "robots": AgentSpec(run=run_robot),                                               # lecture 001's robots
 }
 
 

@@ -23,7 +23,7 @@ CAR = ["env=robot_car", "agent=robot_pegasus_steering", "agent.budget=3", "agent
 
 def test_every_robot_config_composes(compose_cfg):
     for agent in sorted(p.stem for p in (CONF / "agent").glob("robot_*.yaml")):
-        assert compose_cfg([f"agent={agent}"]).agent.family == "robots"
+        assert compose_cfg([f"agent={agent}"]).agent.family == "orbcatch.robots.spec.SPEC"
     for env in sorted(p.stem for p in (CONF / "env").glob("robot_*.yaml")):
         cfg = compose_cfg([f"env={env}"])
         assert cfg.env.family == "robots" and cfg.env.id.startswith("orbcatch/Robot")

@@ -1,5 +1,5 @@
 # CMA-ES (the `cma` library), bounded to the parameters' box, sigma0 = 2 eps; `repeats` trials per candidate
-family: robots
+family: orbcatch.robots.spec.SPEC
 name: cma_es
 budget: 450
 eps: 0.05

@@ -1,6 +1,6 @@
 # Tabular Q-learning (orbcatch.tabular.control.q_learning) on the crawler; evaluated greedily against
 # the hand-written gait (distance per move)
-family: robots
+family: orbcatch.robots.spec.SPEC
 name: crawler_q_learning
 episodes: 20
 episode_moves: 100

@@ -1,7 +1,7 @@
 # PEGASUS [Ng00] on the learned helicopter model: every candidate is scored on the same `scenarios`
 # (start states + wind numbers), so the objective is deterministic; `noise: fresh` draws new ones
 # every evaluation instead (the stochastic optimisation PEGASUS replaces).
-family: robots
+family: orbcatch.robots.spec.SPEC
 name: pegasus_hover
 optimiser: hill_climbing   # hill_climbing | finite_difference
 noise: pegasus             # pegasus | fresh

@@ -1,7 +1,7 @@
 """The front door of lecture 001's robots: ``python train.py env=robot_quadruped agent=robot_kohl_stone``.
 
-``agent.family: robots`` hands the config to :func:`run_robot`.  The env's ``name`` picks the
-task (``TASKS``); the task checks every field of ``env`` and ``agent`` first (one
+``agent.family: orbcatch.robots.spec.SPEC`` (``spec.py``) hands the config to :func:`run_robot`.
+The env's ``name`` picks the task (``tasks()``); the task checks every field of ``env`` and ``agent`` first (one
 ``ConfigError`` line naming the key and its allowed values, before any work, no run directory),
 then runs and returns its summary.  The run directory holds what the tabular front door writes:
 ``eval.json`` (``return_mean`` = the task's score: walking speed, hover reward, distance per
