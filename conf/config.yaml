@@ -48,7 +48,7 @@ hydra:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}_${hydra:runtime.choices.agent}_${hydra:runtime.choices.env}
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
-    subdir: ${hydra:job.num}_${hydra:job.override_dirname}
+    subdir: ${hydra:job.num}_${orbcatch.dirname:${hydra:job.override_dirname}}  # long names: hashed
   job:
     chdir: false
     config:

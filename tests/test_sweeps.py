@@ -91,3 +91,20 @@ def test_optuna_study_persists_and_continues(tmp_path):
     assert len(values) == 3 and all(v is not None and v > 0 for v in values)
     finished = sorted(json.loads(p.read_text())["return_mean"] for p in tmp_path.glob("*/*/eval.json"))
     assert sorted(values) == pytest.approx(finished)  # the objective is train.py's return value
+
+
+def test_a_job_whose_overrides_pass_255_bytes_gets_a_bounded_hashed_folder(tmp_path):
+    # what an Optuna trial's overrides look like: float parameters with 17 significant digits
+    long = [f"agent.{key}={value}" for key, value in (
+        ("lr", 0.0012345678901234567), ("gamma", 0.98765432109876543), ("exploration_fraction", 0.12345678901234567),
+        ("final_epsilon", 0.012345678901234567), ("adam_eps", 0.00012345678901234567),
+        ("max_grad_norm", 9.8765432109876543), ("per_alpha", 0.61234567890123456), ("per_beta0", 0.41234567890123456))]
+    assert len(",".join(long)) > 255  # Hydra's plain folder name: OSError [Errno 36] File name too long
+    done = multirun(tmp_path, *long, "seed=0")
+    assert done.returncode == 0, done.stderr[-2000:]
+    (job,) = [p.parent for p in tmp_path.glob("*/eval.json")]
+    assert len(job.name.encode()) <= 124 and "~" in job.name and job.name.startswith("0_agent.")
+    assert all(o in (job / ".hydra" / "overrides.yaml").read_text() for o in long)  # the full overrides stay
+    again = multirun(tmp_path, *long, "seed=0")  # the same overrides: the same folder, skipped
+    assert again.returncode == 0 and [p.parent for p in tmp_path.glob("*/eval.json")] == [job]
+    assert "already holds eval.json: skipped" in (job / "train.log").read_text()

@@ -1,0 +1,28 @@
+"""The config's own OmegaConf resolvers, registered when ``orbcatch.config`` is imported.
+
+``${orbcatch.dirname:${hydra:job.override_dirname}}`` keeps a sweep job's folder name readable
+and bounded: the overrides as Hydra joins them when that fits, else their first characters and
+a hash of all of them.  A file name has at most 255 bytes on Linux and macOS; an Optuna sweep
+with a few float-valued parameters passes that (``OSError: [Errno 36] File name too long``).
+The name is a pure function of the overrides, so a requeued or resumed job finds its folder.
+"""
+
+from __future__ import annotations
+
+import hashlib
+
+from omegaconf import OmegaConf
+
+MAX_DIRNAME = 120  # bytes of the override part; the job number and "_" come before it
+
+
+def bounded_dirname(overrides: str, limit: int = MAX_DIRNAME) -> str:
+    """``overrides`` if it is at most ``limit`` bytes, else a prefix + "~" + 12 hex digits of its sha1."""
+    if len(overrides.encode()) <= limit:
+        return overrides
+    digest = hashlib.sha1(overrides.encode()).hexdigest()[:12]
+    prefix = overrides.encode()[: limit - len(digest) - 1].decode(errors="ignore")
+    return f"{prefix}~{digest}"
+
+
+OmegaConf.register_new_resolver("orbcatch.dirname", bounded_dirname, replace=True)

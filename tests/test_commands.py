@@ -1,0 +1,30 @@
+"""``python -m orbcatch`` lists the project's commands, and every command it lists exists."""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+from orbcatch.__main__ import COMMANDS
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_python_m_orbcatch_prints_every_command():
+    out = subprocess.run([sys.executable, "-m", "orbcatch"], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0 and out.stderr == ""
+    lines = [line for line in out.stdout.splitlines() if line.startswith("  ")]
+    assert len(lines) == len(COMMANDS) and all(cmd in out.stdout for cmd, _ in COMMANDS)
+
+
+def test_every_listed_module_and_script_exists():
+    for cmd, _ in COMMANDS:
+        for module in re.findall(r"python -m ([\w.]+)", cmd):
+            assert importlib.util.find_spec(module) is not None, cmd
+        for script in re.findall(r"python (\w+\.py)", cmd):
+            assert (ROOT / script).is_file(), cmd
+        if cmd.startswith("./dev "):
+            assert cmd.split()[1] in (ROOT / "dev").read_text(), cmd
