@@ -88,6 +88,20 @@ def test_dqn_stopped_and_resumed_is_bit_identical_to_the_straight_run(tmp_path, 
     assert [h["step"] for h in rb["history"]] == [300, 600, 900]
 
 
+def test_dqn_on_orbcatch_resumes_inside_its_episodes_bit_identically(tmp_path, monkeypatch, compose_cfg):
+    """The game's own state (orbs, basket, counters, RNG) travels in last.pt: a resume mid-episode
+    continues the very episodes, and the parameters equal the straight run's."""
+    orbs = ["env=level2", "env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "model.hidden_sizes=[32]",
+            *[o for o in DQN if not o.startswith("experiment=")]]
+    train(compose_cfg(orbs, tmp_path / "straight"))
+    stopped = stopped_then_resumed(monkeypatch, compose_cfg, orbs, tmp_path / "resumed", kill_at=450)
+    assert stopped["envs"] is not None and stopped["envs"]["envs"][0][-1]["__own__"]["world"]["orbs"]
+    a, b = (load_checkpoint(tmp_path / name)["agent"] for name in ("straight", "resumed"))
+    same_tensors(a["q_network"], b["q_network"])
+    ra, rb = (json.loads((tmp_path / name / "eval.json").read_text()) for name in ("straight", "resumed"))
+    assert ra["scores"] == rb["scores"] and ra["episodes_trained"] == rb["episodes_trained"]
+
+
 @pytest.mark.parametrize("family, overrides", [("nfq", NFQ), ("fqi_trees", TREES)])
 def test_fitted_q_stopped_and_resumed_is_identical_and_keeps_its_pattern_set(tmp_path, monkeypatch, compose_cfg,
                                                                              family, overrides):

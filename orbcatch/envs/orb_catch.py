@@ -191,6 +191,28 @@ class OrbCatchEnv(gym.Env):
             self.render()
         return self._observation(), reward, terminated, False, self._info(score)
 
+    # --- the game as plain data (``orbcatch.experiment.envstate``: a resumed run stays in its episode)
+    COUNTERS = ("_steps_since_spawn", "_t", "goal", "lives", "game_score", "catches", "bad_catches", "misses")
+
+    def get_state(self) -> dict[str, Any]:
+        """Counters, the RNG (shared with the world), the shaper's last move and the world."""
+        if self.world is None:
+            raise RuntimeError("OrbCatchEnv.get_state() called before reset()")
+        return {"counters": {k: int(getattr(self, k)) for k in self.COUNTERS},
+                "rng": self.np_random.bit_generator.state, "last_direction": self._shaper.last_direction,
+                "world": self.world.get_state()}
+
+    def set_state(self, state: dict[str, Any]) -> None:
+        """The inverse of ``get_state`` on a reset env of the same level."""
+        if self.world is None:
+            raise RuntimeError("OrbCatchEnv.set_state() called before reset()")
+        for k in self.COUNTERS:
+            setattr(self, k, int(state["counters"][k]))
+        self.np_random.bit_generator.state = state["rng"]
+        self._shaper.last_direction = state["last_direction"]
+        self.world.set_state(state["world"])
+        self._obs_raster = self._render_raster = None
+
     def render(self):
         if self.render_mode is None:
             gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array'")

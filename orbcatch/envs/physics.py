@@ -103,10 +103,16 @@ class World:
     # --- dynamics -----------------------------------------------------------------------
     def spawn_orb(self, colour: int) -> None:
         s = self.spec
-        body = pymunk.Body(1.0, pymunk.moment_for_circle(1.0, 0, s.orb_radius))
         x = self.rng.uniform(s.orb_radius + WALL_THICKNESS, self.width - s.orb_radius - WALL_THICKNESS)
-        body.position = (float(x), self.height - CUE_BAND - s.orb_radius - WALL_THICKNESS)
-        body.velocity = (float(self.rng.uniform(-s.orb_vx_max, s.orb_vx_max)), -s.orb_speed)
+        self._add_orb(colour, (float(x), self.height - CUE_BAND - s.orb_radius - WALL_THICKNESS),
+                      (float(self.rng.uniform(-s.orb_vx_max, s.orb_vx_max)), -s.orb_speed))
+
+    def _add_orb(self, colour: int, position: tuple[float, float], velocity: tuple[float, float],
+                 angle: float = 0.0, angular_velocity: float = 0.0) -> None:
+        s = self.spec
+        body = pymunk.Body(1.0, pymunk.moment_for_circle(1.0, 0, s.orb_radius))
+        body.position, body.velocity = position, velocity
+        body.angle, body.angular_velocity = angle, angular_velocity
         shape = pymunk.Circle(body, s.orb_radius)
         shape.elasticity, shape.friction, shape.collision_type = s.elasticity, 0.3, ORB
         self.space.add(body, shape)
@@ -178,6 +184,33 @@ class World:
             del self._by_shape[orb.shape]
             self.orbs.remove(orb)
         self._resolved.clear()
+
+    # --- state as plain data (a resumed run goes on inside its episode) -----------------
+    def get_state(self) -> dict:
+        """The basket and every orb (position, velocity, angle, spin, colour), in spawn order.
+
+        pymunk's contact cache (the impulses it warm-starts touching bodies with) is not part
+        of it: restored in free flight the world continues bit for bit; restored while an orb
+        rests on something, it continues as a freshly made contact would."""
+        b = self.basket
+        return {"basket": [self.basket_x, self.basket_vx, self._set_vx, *b.position, *b.velocity],
+                "escaped": self.escaped,
+                "orbs": [[o.colour, *o.body.position, *o.body.velocity, o.body.angle, o.body.angular_velocity]
+                         for o in self.orbs]}
+
+    def set_state(self, state: dict) -> None:
+        for orb in list(self.orbs):
+            self.space.remove(orb.body, orb.shape)
+        self.orbs.clear()
+        self._by_shape.clear()
+        self._resolved.clear()
+        self.basket_x, self.basket_vx, self._set_vx, px, py, vx, vy = state["basket"]
+        self.basket.position, self.basket.velocity = (px, py), (vx, vy)
+        self.escaped = int(state["escaped"])
+        for colour, x, y, vx, vy, angle, spin in state["orbs"]:
+            self._add_orb(int(colour), (x, y), (vx, vy), angle, spin)
+        self.space.reindex_shapes_for_body(self.basket)
+        self.orb_cache = self.orb_states()
 
     def orb_states(self) -> list[tuple[float, float, int, pymunk.Body]]:
         """(x, y, colour, body) of every orb in the air, lowest first (velocity: ``body``)."""
