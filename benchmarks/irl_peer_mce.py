@@ -4,7 +4,7 @@ Runs inside .venv-imitation (imitation 1.0.1 pins gymnasium 0.29 and stable-base
 cannot live in the project's .venv); imports nothing of orbcatch.  Reads a .npz with the model
 (P, start), the horizon and the demonstrations (state sequences padded to the horizon with their
 absorbing terminal state), trains MCEIRL with a linear reward on one-hot state observations, and
-writes the learned state reward, the wall time of MCEIRL.train and its iteration count.
+writes the learned state reward, the wall and CPU time of MCEIRL.train and its iteration count.
 
     .venv-imitation/bin/python benchmarks/irl_peer_mce.py in.npz out.npz
 """
@@ -42,12 +42,12 @@ def main(src: str, dst: str) -> None:
         return step(obs_mat)
 
     trainer._train_step = counted  # count the iterations MCEIRL.train ran (it returns only the occupancy)
-    begin = time.perf_counter()
+    begin, cpu = time.perf_counter(), time.process_time()
     trainer.train(max_iter=int(data["max_iter"]))
-    wall = time.perf_counter() - begin
+    wall, cpu = time.perf_counter() - begin, time.process_time() - cpu
     with th.no_grad():
         reward = reward_net(th.as_tensor(env.observation_matrix), None, None, None).numpy().reshape(-1)
-    np.savez(dst, reward=reward, wall=wall, iterations=iterations["n"])
+    np.savez(dst, reward=reward, wall=wall, cpu=cpu, iterations=iterations["n"])
 
 
 if __name__ == "__main__":
