@@ -72,6 +72,7 @@ def test_a_saved_file_of_the_same_world_is_used(tmp_path, compose_cfg):
     (["agent=irl_lp", "agent.gamma=1.0"], "agent.gamma = 1.0: inverse RL here needs 0 < gamma < 1"),
     (["agent=irl_lp", "+agent.lr=0.1"], "agent.lr: not a field of IRL method lp_irl"),
     (["agent=irl_maxent", "agent.horizon=0"], "agent.horizon = 0: must be a positive integer"),
+    (["agent=irl_maxent", "agent.causal=maybe"], "agent.causal = 'maybe': allowed values are true, false"),
     (["agent=irl_lp", "env.id=taxi"], "env.id = 'taxi': allowed worlds for inverse RL"),
 ])
 def test_bad_config_is_one_line(overrides, match, tmp_path, compose_cfg):

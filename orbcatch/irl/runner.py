@@ -52,6 +52,8 @@ def _fields(group: str, params: dict[str, Any], fn: Any, what: str, hidden: tupl
             raise ConfigError(f"{group}.{key} = {value!r}: must be a number > 0")
         if key == "margin" and not (number and value >= 0):
             raise ConfigError(f"{group}.margin = {value!r}: must be a number >= 0 (0: the paper's LP)")
+        if key == "causal" and not isinstance(value, bool):
+            raise ConfigError(f"{group}.causal = {value!r}: allowed values are true, false")
         if key in COUNTS and not (isinstance(value, int) and not isinstance(value, bool) and value >= 1):
             raise ConfigError(f"{group}.{key} = {value!r}: must be a positive integer")
 
