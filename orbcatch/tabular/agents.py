@@ -16,6 +16,8 @@ from orbcatch.tabular import dp, dp_vectorised
 from orbcatch.tabular.async_dp import async_value_iteration as async_vi
 from orbcatch.tabular.control import q_learning as q_learning_fn
 from orbcatch.tabular.control import sarsa as sarsa_fn
+from orbcatch.tabular.control_lambda import sarsa_lambda as sarsa_lambda_fn
+from orbcatch.tabular.control_lambda import watkins_q_lambda as watkins_fn
 from orbcatch.tabular.exploration import LearningRate, make_explorer
 from orbcatch.tabular.learning import LearningResult
 from orbcatch.tabular.mdp import MDP
@@ -117,6 +119,24 @@ def sarsa(world: World, rng: np.random.Generator, *, gamma: float = 0.99, alpha:
                     episodes=episodes, exploration=exploration, epsilon=epsilon, temperature=temperature)
 
 
+def sarsa_lambda(world: World, rng: np.random.Generator, *, gamma: float = 0.99, alpha: float = 0.1,
+                 alpha_schedule: str = "constant", omega: float = 1.0, episodes: int = 500,
+                 exploration: str = "epsilon_greedy", epsilon: float = 0.1, temperature: float = 1.0,
+                 lambda_: float = 0.8, trace: str = "replacing") -> Solution:
+    return _control(sarsa_lambda_fn, world, rng, gamma=gamma, alpha=alpha, alpha_schedule=alpha_schedule,
+                    omega=omega, episodes=episodes, exploration=exploration, epsilon=epsilon,
+                    temperature=temperature, lambda_=lambda_, trace=trace)
+
+
+def watkins_q_lambda(world: World, rng: np.random.Generator, *, gamma: float = 0.99, alpha: float = 0.1,
+                     alpha_schedule: str = "constant", omega: float = 1.0, episodes: int = 500,
+                     exploration: str = "epsilon_greedy", epsilon: float = 0.1, temperature: float = 1.0,
+                     lambda_: float = 0.8, trace: str = "replacing") -> Solution:
+    return _control(watkins_fn, world, rng, gamma=gamma, alpha=alpha, alpha_schedule=alpha_schedule,
+                    omega=omega, episodes=episodes, exploration=exploration, epsilon=epsilon,
+                    temperature=temperature, lambda_=lambda_, trace=trace)
+
+
 def experience_replay(world: World, rng: np.random.Generator, *, gamma: float = 0.9, alpha: float = 1.0,
                       alpha_schedule: str = "constant", omega: float = 1.0, episodes: int = 50,
                       exploration: str = "epsilon_greedy", epsilon: float = 0.2, temperature: float = 1.0,
@@ -164,6 +184,6 @@ def certainty_equivalence(world: World, rng: np.random.Generator, *, gamma: floa
 
 AGENTS: dict[str, Callable[..., Solution]] = {
     f.__name__: f for f in (value_iteration, policy_iteration, policy_evaluation, async_value_iteration,
-                            q_learning, sarsa, experience_replay, monte_carlo, td0, td_lambda,
+                            q_learning, sarsa, sarsa_lambda, watkins_q_lambda, experience_replay, monte_carlo, td0, td_lambda,
                             certainty_equivalence)
 }
