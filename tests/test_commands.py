@@ -28,3 +28,15 @@ def test_every_listed_module_and_script_exists():
             assert (ROOT / script).is_file(), cmd
         if cmd.startswith("./dev "):
             assert cmd.split()[1] in (ROOT / "dev").read_text(), cmd
+
+
+def test_every_documented_env_set_override_parses():
+    """``evaluate.py ... 'env_set=[...]'`` as the docs write it composes (an '=' inside a list needs quotes)."""
+    from orbcatch.config.compose import compose_config
+
+    texts = [p.read_text() for p in (ROOT / "docs").glob("*.md")] + [(ROOT / "README.md").read_text()]
+    found = {m for text in texts for m in re.findall(r"'(env_set=\[[^']*\])'", text)}
+    assert len(found) >= 3
+    for override in found:
+        cfg = compose_config(["checkpoint=x", override.replace("<false|wrong|frozen>", "wrong")], name="evaluate")
+        assert all("=" in item for item in cfg.env_set), override

@@ -28,14 +28,14 @@ log = logging.getLogger("orbcatch")
 
 def with_env_set(run_cfg: DictConfig, env_set: list[str]) -> DictConfig:
     """The run's config with ``env.<key>=<value>`` changes for evaluation only, e.g.
-    ``env_set=[kwargs.level.show_goal_cue=false]`` (the level-4 goal-cue test): the network is
+    ``env_set=["kwargs.level.show_goal_cue=false"]`` (the level-4 goal-cue test): the network is
     built from the training config, the evaluation env from the changed one."""
     if not env_set:
         return run_cfg
     bad = [item for item in env_set if "=" not in str(item)]
     if bad:
         raise ConfigError(f"env_set = {list(env_set)} has items without '=': {bad}; allowed: "
-                         "key=value pairs under env, e.g. env_set=[kwargs.level.show_goal_cue=false]")
+                         "key=value pairs under env, e.g. 'env_set=[\"kwargs.level.show_goal_cue=false\"]'")
     cfg = OmegaConf.create(OmegaConf.to_container(run_cfg))
     for item in env_set:
         key, value = str(item).split("=", 1)
