@@ -10,6 +10,7 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import pytest
+import yaml
 from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
@@ -66,7 +67,10 @@ def test_tiny_run_of_each_preset(tmp_path):
                            "experiment=" + ",".join(sorted(PRESETS)), *TINY, f"hydra.sweep.dir={tmp_path}"],
                           cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-2000:]
-    runs = {d.name.split("experiment=")[1].split(",")[0]: d for d in tmp_path.iterdir() if d.is_dir()}
+    runs = {}  # job folders are named by their overrides (hashed when long): read the overrides instead
+    for overrides in tmp_path.glob("*/.hydra/overrides.yaml"):
+        (experiment,) = [o.split("=", 1)[1] for o in yaml.safe_load(overrides.read_text()) if o.startswith("experiment=")]
+        runs[experiment] = overrides.parent.parent
     assert sorted(runs) == sorted(PRESETS)
     for name, run in runs.items():
         result = json.loads((run / "eval.json").read_text())
