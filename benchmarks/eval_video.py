@@ -1,5 +1,6 @@
 """What one evaluation GIF costs: drawing the Q-value panel and encoding 400 frames, the old layout
-(frame + 150 px panel beside it, ``annotate``) against the TensorBoard-card one (``card_frame``).
+(frame + 150 px panel beside it, ``annotate``) against the TensorBoard-card one (``card_frame``),
+and ``encode_gif`` (Pillow's fast octree) against imageio's own GIF writer (median cut).
 
     python -m benchmarks.eval_video [--frames 400] [--level 1]
 
@@ -10,8 +11,12 @@ observation (256 px high), with fixed Q-values.
 from __future__ import annotations
 
 import argparse
+import io
 import os
 import time
+
+import imageio.v2 as imageio
+import numpy as np
 
 from orbcatch.envs.orb_catch import ACTION_NAMES, OrbCatchEnv
 from orbcatch.experiment.debug import annotate, card_frame
@@ -37,8 +42,13 @@ def main(argv: list[str] | None = None) -> None:
         drawn_s = time.perf_counter() - start
         gif = encode_gif(drawn)
         encode_s = time.perf_counter() - start - drawn_s
+        start = time.perf_counter()
+        buffer = io.BytesIO()
+        imageio.mimsave(buffer, [np.asarray(f) for f in drawn], format="GIF", duration=50, loop=0)
+        imageio_s = time.perf_counter() - start
         print(f"{layout:32s} {drawn[0].shape[1]}x{drawn[0].shape[0]} px: panel {drawn_s:.1f} s, "
-              f"encode {encode_s:.1f} s, {len(gif) / 1e6:.2f} MB")
+              f"encode {encode_s:.1f} s, {len(gif) / 1e6:.2f} MB (imageio's writer: {imageio_s:.1f} s, "
+              f"{len(buffer.getvalue()) / 1e6:.2f} MB)")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from statistics import median
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -40,29 +41,50 @@ def ablation_table(out: Path, base: dict[str, Any]) -> list[str]:
     return lines
 
 
+def _at_100k(r: dict[str, Any]) -> dict[int, dict[str, Any]] | None:
+    h = {e["step"]: e for e in r["history"] if e["step"] <= 100_000}
+    return h if 100_000 in h else None
+
+
 def pixel_ablation_table(out: Path, base: dict[str, Any]) -> list[str]:
-    """Game score of the evaluations at ``MARKS``, the best one, wall-clock and training speed."""
-    lines = ["| level 2, pixels (`reward=sparse`) | " + " | ".join(f"at {m // 1000}k" for m in MARKS)
+    """Game score of the evaluations at ``MARKS``, the best one, wall-clock and training speed, one
+    row per run; then the settings run with several seeds, median [min, max] at 100k."""
+    lines = ["| level 2, pixels (`reward=sparse`) | seed | " + " | ".join(f"at {m // 1000}k" for m in MARKS)
              + " | best to 100k (step) | good caught at 100k | wall-clock to 100k | train steps/s |",
-             "|---|" + "---|" * len(MARKS) + "---|---|---|---|"]
+             "|---|---|" + "---|" * len(MARKS) + "---|---|---|---|"]
     named = {j.name: j for j in jobs()}
-    rows = [("the preset's run (its first 100k of 400k steps; `small_cnn`, 64x64, train_freq 4)", named["pix_level2"])]
-    rows += [(f"{j.note}: `{j.overrides[-1]}`", j) for j in jobs() if j.group == "pixabl"]
-    for label, job in rows:
-        for r in finished(job, out):
-            h = {e["step"]: e for e in r["history"] if e["step"] <= 100_000}
-            if 100_000 not in h:
+    preset = "the preset's settings (`small_cnn`, 64x64, train_freq 4)"
+    groups = {preset: [*finished(named["pix_level2"], out), *finished(named["pixabl_level2_base"], out)]}
+    for j in jobs():
+        if j.group == "pixabl" and j.name != "pixabl_level2_base":
+            groups[f"{j.note}: `{j.overrides[-1]}`"] = finished(j, out)
+    for label, runs in groups.items():
+        for r in runs:
+            h = _at_100k(r)
+            if h is None:
                 continue
             best = max(h.values(), key=lambda e: e["return_mean"])
             cells = " | ".join(f"{h[m]['return_mean']:.1f}" if m in h else "" for m in MARKS)
             last = h[100_000]
-            lines.append(f"| {label} | {cells} | {best['return_mean']:.1f} ({best['step'] // 1000}k) "
+            what = label + (" (seed 0: the 400k preset run's first 100k)"
+                            if label == preset and r["seed"] == 0 else "")
+            lines.append(f"| {what} | {r['seed']} | {cells} | {best['return_mean']:.1f} ({best['step'] // 1000}k) "
                          f"| {100 * last['catch_rate']:.0f}% | {last['wall_seconds'] / 60:.1f} min "
                          f"| {100_000 / last['train_seconds']:.0f} |")
     exp, rnd = base.get("level2", {}).get("expert", {}), base.get("level2", {}).get("random", {})
     if exp:
-        lines.append(f"| random / scripted expert | {rnd['return_mean']:.1f} / {exp['return_mean']:.1f} "
+        lines.append(f"| random / scripted expert | | {rnd['return_mean']:.1f} / {exp['return_mean']:.1f} "
                      + "| " * (len(MARKS) + 3) + "|")
+    several = {label: [h[100_000] for h in map(_at_100k, runs) if h] for label, runs in groups.items()}
+    several = {label: ends for label, ends in several.items() if len(ends) > 1}
+    if several:
+        lines += ["", "| level 2, pixels, at 100k | seeds | game score, median [min, max] "
+                      "| good caught, median [min, max] |", "|---|---|---|---|"]
+        for label, ends in several.items():
+            score = sorted(e["return_mean"] for e in ends)
+            caught = sorted(100 * e["catch_rate"] for e in ends)
+            lines.append(f"| {label} | {len(ends)} | {median(score):.1f} [{score[0]:.1f}, {score[-1]:.1f}] "
+                         f"| {median(caught):.0f}% [{caught[0]:.0f}%, {caught[-1]:.0f}%] |")
     return lines
 
 

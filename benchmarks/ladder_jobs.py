@@ -85,7 +85,11 @@ def jobs() -> list[Job]:
                                ("shift", "agent.augment=random_shift", "random-shift augmentation (DrQ)"),
                                ("res84", "preprocess=gray84_stack4", "84x84 frames, resolution"),
                                ("replay2", "agent.train_freq=2", "2 updates per 4 steps (replay ratio)")):
-        out.append(Job(f"pixabl_level2_{name}", "pixabl", "level2", (*pix2, change), note=note))
+        seeds = (0, 1, 2) if name == "res84" else (0,)  # the one change outside the noise: 3 seeds
+        out.append(Job(f"pixabl_level2_{name}", "pixabl", "level2", (*pix2, change), seeds=seeds, note=note))
+    # seeds 1 and 2 of the 64x64 settings at 100k (seed 0's is the preset run's first 100k)
+    out.append(Job("pixabl_level2_base", "pixabl", "level2", pix2, seeds=(1, 2),
+                   note="the preset's settings (`small_cnn`, 64x64, train_freq 4)"))
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),

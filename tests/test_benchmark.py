@@ -38,9 +38,10 @@ def test_iqm_and_95_percent_bootstrap_interval_over_seeds_on_a_common_grid():
 
 
 def test_quick_mode_writes_all_four_artefacts(tmp_path):
-    out = bench.main(["--quick", "--seeds", "0", "--steps", "300", "--out", str(tmp_path)])
+    agents = ["dqn", "sb3_dqn", "nfq", "fqi_trees"]  # tree-based FQI beside NFQ, in the same report
+    out = bench.main(["--quick", "--seeds", "0", "--steps", "300", "--agents", *agents, "--out", str(tmp_path)])
     rows = report.read_csv(out / "results.csv")
-    assert [r["agent"] for r in rows] == ["dqn", "sb3_dqn", "nfq"]
+    assert [r["agent"] for r in rows] == agents
     assert all(r["env_steps"] == 300 and r["sps"] > 0 and r["peak_rss_mb"] > 50 for r in rows)
     assert tuple(rows[0]) == bench.COLUMNS
     md = (out / "results.md").read_text()
@@ -49,16 +50,17 @@ def test_quick_mode_writes_all_four_artefacts(tmp_path):
     for name in ("curves.png", "nfq_fit.png", "profiles.png"):
         assert (out / name).stat().st_size > 10_000
     fits = report.read_csv(out / "nfq_fit.csv")
-    assert fits and fits[-1]["patterns"] == 300
+    assert {f["agent"] for f in fits} == {"nfq", "fqi_trees"}
+    assert all(max(f["patterns"] for f in fits if f["agent"] == a) == 300 for a in ("nfq", "fqi_trees"))
 
     # the same --out again keeps the finished jobs (same overrides) and reruns a changed one
-    job = out / "runs" / "cartpole_sb3_dqn_seed0.json"
+    job = out / "runs" / "cartpole_dqn_seed0.json"
     stamp = job.stat().st_mtime_ns
-    again = bench.main(["--quick", "--seeds", "0", "--steps", "300", "--agents", "dqn", "sb3_dqn", "--out", str(out),
+    again = bench.main(["--quick", "--seeds", "0", "--steps", "300", "--agents", "dqn", "--out", str(out),
                         "--set", "agent.lr=0.001"])
     assert job.stat().st_mtime_ns != stamp  # --set changed its overrides: run again
     stamp = job.stat().st_mtime_ns
-    bench.main(["--quick", "--seeds", "0", "--steps", "300", "--agents", "sb3_dqn", "--out", str(again),
+    bench.main(["--quick", "--seeds", "0", "--steps", "300", "--agents", "dqn", "--out", str(again),
                 "--set", "agent.lr=0.001"])
     assert job.stat().st_mtime_ns == stamp  # identical: kept
     assert json.loads(job.read_text())["overrides"][-1] == "agent.lr=0.001"
@@ -78,15 +80,6 @@ def test_bad_overrides_stop_the_benchmark_with_one_line_before_any_run(tmp_path)
     with pytest.raises(SystemExit, match="fqi_trees: agent.regressor = 'extra_trees' needs state vectors"):
         bench.main(["--env", "level1_pixels", "--quick", "--agents", "dqn", "fqi_trees", "--out", str(tmp_path / "c")])
     assert not (tmp_path / "c").exists()
-
-
-def test_quick_mode_runs_tree_based_fqi_beside_nfq(tmp_path):
-    out = bench.main(["--quick", "--seeds", "0", "--steps", "300", "--agents", "nfq", "fqi_trees", "--out", str(tmp_path)])
-    rows = report.read_csv(out / "results.csv")
-    assert [r["agent"] for r in rows] == ["nfq", "fqi_trees"] and all(r["env_steps"] == 300 for r in rows)
-    fits = report.read_csv(out / "nfq_fit.csv")
-    assert {f["agent"] for f in fits} == {"nfq", "fqi_trees"}
-    assert max(f["patterns"] for f in fits if f["agent"] == "fqi_trees") == 300
 
 
 def test_the_loop_profile_times_every_part_of_the_current_loop(capsys):

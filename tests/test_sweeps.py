@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -24,13 +25,10 @@ def eval_files(sweep_dir: Path) -> dict[str, dict]:
     return {p.parent.name: json.loads(p.read_text()) for p in sweep_dir.glob("*/eval.json")}
 
 
-@pytest.mark.parametrize("launcher", ["joblib", "submitit_local"])
-def test_2x2_multirun_and_report_agree_with_the_runs(tmp_path, launcher):
-    done = multirun(tmp_path, f"hydra/launcher={launcher}")
-    assert done.returncode == 0, done.stderr[-2000:]
-    results = eval_files(tmp_path)
+def check_report_agrees_with_the_runs(sweep_dir: Path) -> None:
+    results = eval_files(sweep_dir)
     assert len(results) == 4
-    report = write_report(tmp_path)
+    report = write_report(sweep_dir)
     rows = {r["config"]: r for r in report["rows"]}
     assert set(rows) == {"agent.lr=0.001", "agent.lr=0.0005"}
     for lr, row in rows.items():
@@ -43,11 +41,17 @@ def test_2x2_multirun_and_report_agree_with_the_runs(tmp_path, launcher):
         assert (row["score_iqm_low"], row["score_iqm_high"]) == pytest.approx((min(scores), max(scores)))
     assert report["best"].startswith("+sweep=tiny agent.lr=")
     for name in ("sweep_report.md", "sweep_report.csv", "sweep_curves.png", "sweep_profiles.png"):
-        assert (tmp_path / name).stat().st_size > 100
+        assert (sweep_dir / name).stat().st_size > 100
 
 
-def test_a_failing_job_is_reported_and_the_others_kept_then_the_sweep_resumes(tmp_path):
-    done = multirun(tmp_path, "agent.lr=1e-3,-1")
+def test_a_2x2_multirun_through_submitit_local_and_its_report_agree_with_the_runs(tmp_path):
+    done = multirun(tmp_path, "hydra/launcher=submitit_local")
+    assert done.returncode == 0, done.stderr[-2000:]
+    check_report_agrees_with_the_runs(tmp_path)
+
+
+def test_a_failing_joblib_job_is_reported_the_others_kept_then_the_sweep_resumes_to_the_2x2_report(tmp_path):
+    done = multirun(tmp_path, "agent.lr=1e-3,-1")  # joblib, the default launcher
     assert done.returncode != 0 and "agent.lr = -1 is out of range" in done.stderr
     results = eval_files(tmp_path)
     assert len(results) == 2 and all("lr=0.001" in name for name in results)
@@ -61,7 +65,9 @@ def test_a_failing_job_is_reported_and_the_others_kept_then_the_sweep_resumes(tm
     assert again.returncode == 0, again.stderr[-2000:]
     assert "already holds eval.json: skipped" in again.stdout + again.stderr
     assert all(p.stat().st_mtime_ns == t for p, t in before.items())
-    assert len(eval_files(tmp_path)) == 4
+    for stale in tmp_path.glob("*lr=-1*"):  # the failed jobs' folders: not runs of this grid
+        shutil.rmtree(stale)
+    check_report_agrees_with_the_runs(tmp_path)  # the 2x2 grid, finished through joblib
 
 
 def test_unknown_group_value_in_a_grid_is_refused_before_any_job(tmp_path):

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import imageio.v2 as imageio
 import numpy as np
+from PIL import Image
 
 VIDEO_SUFFIXES = (".gif", ".mp4")
 
@@ -26,7 +27,7 @@ def write_video(frames: Sequence[np.ndarray], path: str | Path, fps: int = 20) -
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.stem + ".part" + path.suffix)
     if path.suffix == ".gif":
-        imageio.mimsave(tmp, [np.asarray(f) for f in frames], duration=1000 / fps, loop=0)
+        tmp.write_bytes(encode_gif(frames, fps))
     else:
         imageio.mimsave(tmp, [np.asarray(f) for f in frames], fps=fps)
     tmp.replace(path)
@@ -37,8 +38,14 @@ def encode_gif(frames: Sequence[np.ndarray], fps: int = 20) -> bytes:
     """The animated GIF of ``frames`` ((H, W, 3) uint8), looping, as bytes."""
     if not frames:
         raise ValueError("encode_gif: no frames to encode")
+    # each frame to a 256-colour palette by Pillow's fast octree: ~4x faster than the median cut
+    # that imageio's GIF writer applies, and the game's flat colours survive it unchanged
+    # (tests/test_video.py); what was a minute at the end of a run under load is seconds
+    images = [Image.fromarray(np.asarray(f, dtype=np.uint8)).quantize(256, Image.Quantize.FASTOCTREE)
+              for f in frames]
     buffer = io.BytesIO()
-    imageio.mimsave(buffer, [np.asarray(f) for f in frames], format="GIF", duration=1000 / fps, loop=0)
+    images[0].save(buffer, format="GIF", save_all=True, append_images=images[1:], duration=round(1000 / fps),
+                   loop=0)
     return buffer.getvalue()
 
 

@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
-import matplotlib
+from typing import TYPE_CHECKING
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+import numpy as np
 
-from orbcatch.tabular.gridworlds import GridLayout  # noqa: E402
+from orbcatch.tabular.display import agg_pyplot
+from orbcatch.tabular.gridworlds import GridLayout
+
+if TYPE_CHECKING:  # matplotlib is imported where a figure is drawn: train.py starts 1 s sooner
+    from matplotlib.figure import Figure
 
 
 def _panel(ax, fig, reward: np.ndarray, policy: np.ndarray, layout: GridLayout, terminal: np.ndarray,
@@ -38,6 +39,7 @@ def reward_figure(true_reward: np.ndarray, expert: np.ndarray, learned_reward: n
                   layout: GridLayout, terminal: np.ndarray, title: str) -> Figure:
     """Left: the world's reward r(s) and the expert's policy; right: the learned R(s) and its optimal policy."""
     rows, cols = layout.shape
+    plt = agg_pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(min(14.0, max(8.0, 1.6 * cols)), min(8.0, max(3.0, 0.9 * rows))))
     _panel(axes[0], fig, true_reward, expert, layout, terminal, "true reward, expert's policy")
     _panel(axes[1], fig, learned_reward, learned, layout, terminal, "learned reward, its optimal policy")

@@ -2,14 +2,24 @@
 
 from __future__ import annotations
 
-import matplotlib
+from typing import TYPE_CHECKING
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+import numpy as np
 
-from orbcatch.tabular.gridworlds import GridLayout  # noqa: E402
+from orbcatch.tabular.gridworlds import GridLayout
+
+if TYPE_CHECKING:  # matplotlib is imported where a figure is drawn: train.py starts 1 s sooner
+    from matplotlib.figure import Figure
+
+
+def agg_pyplot():
+    """matplotlib's pyplot on the file-only Agg backend, imported on first use."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
 
 MAX_PRINTED = 12  # rows / columns printed in full; bigger grids print their top-left corner
 MAX_ANNOTATED = 150  # grids of at most this many cells get numbers and arrows in the heatmap
@@ -50,6 +60,7 @@ def heatmap_figure(values: np.ndarray, layout: GridLayout, policy: np.ndarray | 
     inside = layout.cell_state >= 0
     grid[inside] = values[layout.cell_state[inside]]
     size = min(12.0, max(5.5, 0.9 * cols)), min(12.0, max(3.5, 0.9 * rows))
+    plt = agg_pyplot()
     fig, ax = plt.subplots(figsize=size)
     image = ax.imshow(grid, cmap="viridis", interpolation="nearest")
     fig.colorbar(image, ax=ax, fraction=0.046, pad=0.04)
