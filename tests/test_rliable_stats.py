@@ -99,3 +99,33 @@ def test_sweep_report_gives_iqm_median_and_improvement_over_the_best(tmp_path):
     assert "| `agent.lr=0.001` | 4 |  | 2.5 [1, 10] | 2.5 [1, 10] | best |" in text
     for name in ("sweep_report.csv", "sweep_curves.png", "sweep_profiles.png"):
         assert (tmp_path / name).stat().st_size > 300
+
+
+def test_our_iqm_and_improvement_give_rliables_numbers_and_intervals():
+    """The statistics evaluated on every resample are NumPy versions of rliable's scipy-based ones:
+    the same values on random scores with ties, and so the same bootstrap intervals."""
+    from rliable import library as rly
+    from rliable import metrics
+
+    rng = np.random.default_rng(0)
+    for n_x, n_y in ((1, 1), (2, 3), (5, 5), (7, 4), (12, 9)):
+        x = rng.integers(0, 6, size=(n_x, 1)).astype(float)  # few values: many ties
+        y = rng.integers(0, 6, size=(n_y, 1)).astype(float)
+        assert rliable_stats.iqm(x) == pytest.approx(metrics.aggregate_iqm(x), abs=1e-12)
+        assert rliable_stats.improvement(x, y) == pytest.approx(metrics.probability_of_improvement(x, y), abs=1e-12)
+    scores = {"a": list(rng.normal(size=6)), "b": list(rng.normal(1.0, 2.0, size=9))}
+    ours = rliable_stats.interval_estimates(scores, reps=300, seed=5)
+    with rliable_stats.seeded(5):
+        points, intervals = rly.get_interval_estimates(
+            {k: np.reshape(v, (-1, 1)) for k, v in scores.items()},
+            lambda r: np.array([metrics.aggregate_iqm(r), np.median(r)]), reps=300)
+    for key in scores:
+        assert (ours[key]["iqm"], ours[key]["iqm_low"], ours[key]["iqm_high"]) == pytest.approx(
+            (points[key][0], intervals[key][0, 0], intervals[key][1, 0]), abs=1e-12)
+    p = rliable_stats.probability_of_improvement(scores["b"], scores["a"], reps=300, seed=5)
+    with rliable_stats.seeded(5):
+        points, intervals = rly.get_interval_estimates(
+            {"x_over_y": [np.reshape(scores["b"], (-1, 1)), np.reshape(scores["a"], (-1, 1))]},
+            lambda a, b: np.array([metrics.probability_of_improvement(a, b)]), reps=300)
+    assert p == pytest.approx((points["x_over_y"][0], intervals["x_over_y"][0, 0], intervals["x_over_y"][1, 0]),
+                              abs=1e-12)

@@ -17,6 +17,12 @@ over runs, so the median here is the median of the runs themselves, bootstrapped
 IQM cuts ``int(n / 4)`` runs at each end (scipy's ``trim_mean``): with 2 or 3 seeds it is the mean.
 rliable draws its resamples from NumPy's global generator; ``seeded`` fixes it (and restores it),
 so that a report is the same every time it is written.
+
+Speed: the bootstrap is rliable's (``rly.get_interval_estimates``); the statistic it evaluates on
+each of the ``REPS`` resamples is ours.  rliable's ``aggregate_iqm`` and ``probability_of_improvement``
+go through scipy's ``trim_mean`` and ``mannwhitneyu`` (1-4 ms a call, so 2,000 resamples of a
+three-config report took ~40 s); ``iqm`` and ``improvement`` below are the same formulas in
+NumPy (tests/test_rliable_stats.py checks them equal to rliable's on random scores with ties).
 """
 
 from __future__ import annotations
@@ -28,6 +34,24 @@ from pathlib import Path
 import numpy as np
 
 REPS = 2000  # bootstrap resamples per interval (rliable's own default is 50000: minutes on 2 cores)
+
+
+def iqm(runs: np.ndarray) -> float:
+    """rliable's ``aggregate_iqm`` (``trim_mean(runs, 0.25, axis=None)``): the mean of the runs left
+    after cutting ``int(n / 4)`` at each end."""
+    flat = np.sort(np.asarray(runs, dtype=float), axis=None)
+    cut = int(0.25 * flat.size)
+    return float(flat[cut:flat.size - cut].mean())
+
+
+def improvement(x: np.ndarray, y: np.ndarray) -> float:
+    """rliable's ``probability_of_improvement`` on (runs, tasks) arrays: per task the Mann-Whitney
+    U of X over Y divided by ``n_x n_y``, i.e. the share of run pairs with x > y, ties counting 1/2;
+    then the mean over tasks."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    greater = (x[:, None, :] > y[None, :, :]).mean(axis=(0, 1))
+    ties = (x[:, None, :] == y[None, :, :]).mean(axis=(0, 1))
+    return float(np.mean(greater + 0.5 * ties))
 
 
 @contextlib.contextmanager
@@ -50,10 +74,9 @@ def interval_estimates(scores: Mapping[str, Sequence[float]], reps: int = REPS, 
     """Per key: ``iqm``, ``iqm_low``, ``iqm_high``, ``median``, ``median_low``, ``median_high``, ``n``.
     Keys without runs are left out."""
     from rliable import library as rly
-    from rliable import metrics
 
     def iqm_and_median(runs: np.ndarray) -> np.ndarray:
-        return np.array([metrics.aggregate_iqm(runs), np.median(runs)])
+        return np.array([iqm(runs), np.median(runs)])
 
     data = {key: _runs(v) for key, v in scores.items() if len(v)}
     if not data:
@@ -82,12 +105,10 @@ def probability_of_improvement(x: Sequence[float], y: Sequence[float], reps: int
                                ) -> tuple[float, float, float]:
     """(P(X > Y), low, high): the chance that a run of X scores above a run of Y."""
     from rliable import library as rly
-    from rliable import metrics
 
     with seeded(seed):
         points, intervals = rly.get_interval_estimates(
-            {"x_over_y": [_runs(x), _runs(y)]},
-            lambda a, b: np.array([metrics.probability_of_improvement(a, b)]), reps=reps)
+            {"x_over_y": [_runs(x), _runs(y)]}, lambda a, b: np.array([improvement(a, b)]), reps=reps)
     return float(points["x_over_y"][0]), float(intervals["x_over_y"][0, 0]), float(intervals["x_over_y"][1, 0])
 
 
