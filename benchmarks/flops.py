@@ -113,9 +113,7 @@ def filled_memory(cfg, steps: int):
 
 def as_float_input(net: nn.Module, obs: np.ndarray) -> torch.Tensor:
     """The network's own input layout, prepared once (what ``forward`` does to the bytes)."""
-    x = torch.as_tensor(obs).to(torch.float32).mul_(1.0 / 255.0) if isinstance(net, ConvQNetwork) \
-        else torch.as_tensor(obs).float()
-    return x.contiguous(memory_format=torch.channels_last) if isinstance(net, ConvQNetwork) else x
+    return net.scale(torch.as_tensor(obs)) if isinstance(net, ConvQNetwork) else torch.as_tensor(obs).float()
 
 
 def body(net: nn.Module, x: torch.Tensor) -> torch.Tensor:
@@ -168,10 +166,9 @@ def measure(name: str, repeats: int, peak: float) -> dict:
     t_update = best_seconds(lambda: agent.update_many(batch, n_updates), max(3, repeats // n_updates)) / n_updates
     obs_bytes = torch.as_tensor(batch.obs[:batch_size])
     t_convert = 0.0
-    if isinstance(net, ConvQNetwork):  # ConvQNetwork.forward's byte -> float copy and layout change:
-        # per step s (online), s' (target; once for the burst) and again s' (Double DQN's online)
-        t_convert = (2 + double) * best_seconds(lambda: obs_bytes.to(torch.float32, copy=True).mul_(1 / 255.0)
-                                                .contiguous(memory_format=torch.channels_last), repeats)
+    if isinstance(net, ConvQNetwork):  # ConvQNetwork.scale's byte -> float copy and layout change:
+        # per step s (online) and s' (once for the burst, for both networks with Double DQN)
+        t_convert = 2 * best_seconds(lambda: net.scale(obs_bytes), repeats)
     t_step = best_seconds(agent.optimizer.step, repeats)
     t_clip = best_seconds(agent.clip_gradient, repeats)
     params = sum(p.numel() for p in net.parameters())

@@ -89,7 +89,9 @@ def test_networks_batches_and_eval_forward_are_on_the_configured_device(compose_
 
     inputs: list[tuple[str, torch.Tensor]] = []
     for name, net in (("online", agent.q_network), ("target", agent.target_network)):
-        net.register_forward_pre_hook(lambda _m, args, name=name: inputs.append((f"{name} input", args[0])))
+        # a conv net's torso sees every input, also Double DQN's s' scaled once for both networks
+        getattr(net, "torso", net).register_forward_pre_hook(
+            lambda _m, args, name=name: inputs.append((f"{name} input", args[0])))
     stats, batch = agent.learn(memory, int(cfg.agent.gradient_steps), int(cfg.agent.batch_size))
     # the burst: one target forward on every s' of it, then per step the online forward on s
     # (and, with Double DQN on pixels, on s' as well)

@@ -4,6 +4,7 @@ the same numbers as the textbook agent's per-tensor update."""
 import copy
 
 import numpy as np
+import pytest
 import torch
 from torch.nn import functional as F
 
@@ -99,3 +100,21 @@ def test_checkpoint_round_trip_keeps_theta_shared():
     other.update(_batch(0))  # trains theta, hence the layers
     assert not torch.equal(other.q_network.hidden[0].weight, state["q_network"]["hidden.0.weight"])
     assert other.q_network.hidden[0].weight.data_ptr() == other.theta.data_ptr()
+
+
+@pytest.mark.parametrize("shape", [(4, 40, 40), (40, 40, 3), (40, 40)], ids=["CHW", "HWC", "HW"])
+def test_scale_gives_the_plain_formula_in_channels_last_for_every_input_layout(shape):
+    """ConvQNetwork.scale reorders the bytes before converting them: the values of
+    ``obs.float() / 255`` in (batch, C, H, W), laid out channels_last, the input left as it was."""
+    net = small_cnn(shape, 3)
+    obs = torch.randint(0, 256, (5, *shape), dtype=torch.uint8)
+    before = obs.clone()
+    x = net.scale(obs)
+    plain = obs.float() / 255.0
+    plain = plain.unsqueeze(1) if len(shape) == 2 else plain.permute(0, 3, 1, 2) if shape[-1] == 3 else plain
+    assert x.shape == plain.shape and x.is_contiguous(memory_format=torch.channels_last)
+    torch.testing.assert_close(x, plain, rtol=0, atol=1e-7)
+    assert torch.equal(obs, before)
+    floats = obs.float()  # float frames are not scaled in place either
+    net.scale(floats)
+    assert torch.equal(floats, before.float())

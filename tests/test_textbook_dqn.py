@@ -19,8 +19,8 @@ from orbcatch.config.compose import compose_config
 from orbcatch.dqn.agent import DQNAgent
 from orbcatch.dqn.build import dqn_agent
 from orbcatch.dqn.fast import FastDQNAgent, select_impl
-from orbcatch.dqn.networks import mlp
-from orbcatch.dqn.replay import ReplayMemory
+from orbcatch.dqn.networks import mlp, small_cnn
+from orbcatch.dqn.replay import ReplayBatch, ReplayMemory
 from orbcatch.errors import ConfigError
 
 
@@ -104,6 +104,46 @@ def test_a_burst_of_updates_equals_the_same_updates_one_by_one():
     assert textbook.updates == fast.updates == 64
     _assert_same_parameters(textbook, fast)
     assert not torch.equal(next(textbook.q_network.parameters()), next(_pair(lr=1e-3)[0].q_network.parameters()))
+
+
+def _frames(seed: int, n: int) -> ReplayBatch:
+    rng = np.random.default_rng(seed)
+    frames = lambda: rng.integers(0, 256, size=(n, 4, 36, 36), dtype=np.uint8)  # noqa: E731
+    return ReplayBatch(frames(), rng.integers(0, 3, n), rng.normal(size=n).astype(np.float32), frames(),
+                       (rng.random(n) < 0.1).astype(np.float32), np.full(n, 0.99**3, np.float32),
+                       np.ones(n, np.float32), np.arange(n))
+
+
+@pytest.mark.parametrize("n_updates", [1, 4])
+def test_double_dqn_on_frames_scales_s_prime_once_for_both_networks_with_the_same_numbers(n_updates):
+    """The main job's update (Double DQN, small_cnn, uint8 frames): the fast path converts s' to
+    float once and feeds it to theta and theta^- (ConvQNetwork.scale / q_from_scaled); the textbook
+    agent runs each network's own forward. The same TD losses and parameters, burst or not."""
+    torch.manual_seed(0)
+    net = small_cnn((4, 36, 36), 3)
+    other = small_cnn((4, 36, 36), 3)
+    other.load_state_dict(net.state_dict())
+    kwargs = {"lr": 1e-3, "double_dqn": True, "max_grad_norm": 10.0}
+    textbook, fast = DQNAgent(net, 3, **kwargs), FastDQNAgent(other, 3, **kwargs)
+    calls = {"scale": 0}
+    scale = type(other).scale
+
+    def counting(self, obs):
+        calls["scale"] += 1
+        return scale(self, obs)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(type(other), "scale", counting)
+        for step in range(6):
+            batch = _frames(step, 16 * n_updates)
+            expected = [textbook.update(batch.minibatch(k, n_updates)) for k in range(n_updates)][-1]
+            calls["scale"] = 0
+            out = fast.update_many(batch, n_updates)
+            assert calls["scale"] == 1 + n_updates  # s' once for both networks, s once per update
+            torch.testing.assert_close(out["td_loss"], expected["td_loss"], rtol=1e-5, atol=1e-6)
+            if step == 2:
+                textbook.sync_target(), fast.sync_target()
+    _assert_same_parameters(textbook, fast, atol=1e-5)
 
 
 def test_prioritized_replay_updates_match_and_priorities_move():

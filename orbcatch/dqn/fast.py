@@ -29,6 +29,7 @@ from torch import nn
 
 from orbcatch.dqn.agent import DQNAgent, make_optimizer, td_target
 from orbcatch.dqn.flat_params import flatten_parameters
+from orbcatch.dqn.networks import ConvQNetwork
 from orbcatch.dqn.replay import ReplayBatch
 from orbcatch.errors import ConfigError
 
@@ -90,18 +91,25 @@ class FastDQNAgent(DQNAgent):
                                      (batch.rewards, batch.dones, batch.discounts))
         # uniform replay: all weights are 1, so the plain mean loss (two autograd nodes fewer)
         weights = None if np.all(batch.weights == 1.0) else torch.as_tensor(batch.weights, device=dev)
+        # Double DQN feeds s' to both networks: a conv pair scales the frames once (ConvQNetwork.scale)
+        shared = self.double_dqn and _scales_alike(self.q_network, self.target_network)
         with torch.no_grad():
-            next_q_target = self.target_network(next_obs)  # (n_updates * batch, n_actions)
+            if shared:
+                next_obs = self.q_network.scale(next_obs)
+                next_q_target = self.target_network.q_from_scaled(next_obs)
+            else:
+                next_q_target = self.target_network(next_obs)  # (n_updates * batch, n_actions)
             # DQN's targets depend on theta^- only: all of the burst's at once; Double DQN's
             # argmax uses the online theta, which changes each step: slice by slice
             targets = None if self.double_dqn else td_target(rewards, dones, discounts, next_q_target)
+        online_next = self.q_network.q_from_scaled if shared else self.q_network
         obs_k, actions_k = obs.split(size), actions.split(size)  # views: the k-th minibatch
         weights_k = [None] * n_updates if weights is None else weights.split(size)
         for k in range(n_updates):
             s = slice(k * size, (k + 1) * size)
             if targets is None:  # Double DQN
                 with torch.no_grad():
-                    y = td_target(rewards[s], dones[s], discounts[s], next_q_target[s], self.q_network(next_obs[s]))
+                    y = td_target(rewards[s], dones[s], discounts[s], next_q_target[s], online_next(next_obs[s]))
             else:
                 y = targets[s]
             loss, q, grad_norm = self._gradient_step(obs_k[k], actions_k[k], y, weights_k[k])
@@ -121,6 +129,11 @@ class FastDQNAgent(DQNAgent):
         self.optimizer.step()
         self.updates += 1
         return loss, q.detach(), grad_norm
+
+
+def _scales_alike(q_network: nn.Module, target_network: nn.Module) -> bool:
+    """Both networks are the same conv class, whose ``scale`` depends on the input only."""
+    return type(q_network) is type(target_network) is ConvQNetwork
 
 
 def select_impl(requested: str, agent_class: type[DQNAgent], q_network: nn.Module) -> type[DQNAgent]:

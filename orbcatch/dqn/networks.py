@@ -76,15 +76,23 @@ class ConvQNetwork(nn.Module):
         self.to(memory_format=torch.channels_last)
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
-        # uint8 in, scaled inside: one float copy scaled in place (x / 255 as x * (1/255)),
-        # 0.3 ms less per small_cnn update than float() then / 255 (two passes, two tensors)
+        return self.q_from_scaled(self.scale(obs))  # (batch, n_actions)
+
+    def scale(self, obs: torch.Tensor) -> torch.Tensor:
+        """uint8 frames -> float in [0, 1], (batch, C, H, W) channels_last."""
+        # one float copy scaled in place (x / 255 as x * (1/255)): 0.3 ms less per small_cnn
+        # update than float() then / 255 (two passes, two tensors).  Reordering the bytes
+        # before converting them was measured slower (2.0 against 1.7 ms for a batch of 32).
         x = obs.to(torch.float32, copy=True).mul_(1.0 / 255.0)
         if self.unsqueeze:
             x = x.unsqueeze(1)
         elif self.permute:
             x = x.permute(0, 3, 1, 2)
-        x = x.contiguous(memory_format=torch.channels_last)
-        return self.head(self.torso(x))  # (batch, n_actions)
+        return x.contiguous(memory_format=torch.channels_last)
+
+    def q_from_scaled(self, x: torch.Tensor) -> torch.Tensor:
+        """Q(s, .) of frames already through ``scale`` (Double DQN's s' is scaled once for both nets)."""
+        return self.head(self.torso(x))
 
 
 def nature_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool = False, hidden: int = 512) -> nn.Module:
