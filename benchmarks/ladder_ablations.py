@@ -3,9 +3,9 @@ time against the same run, to find out why a level is not learned rather than gu
 
 * ``ablation_table``: level 2 from pixels at 40k steps, ``reward=potential``: the task, the reward
   and exploration changed one at a time;
-* ``pixel_ablation_table``: level 2 from pixels to 100k steps (the preset, ``reward=sparse``):
-  network capacity, random-shift augmentation, frame resolution and replay ratio, each against
-  the first 100k steps of the 400k preset run (epsilon falls over the same 40k steps);
+* ``pixel_ablation_table``: level 2 from pixels to 100k steps (``reward=sparse``): network
+  capacity, random-shift augmentation, frame resolution and replay ratio, each against the first
+  100k steps of the 400k run of the 64x64 preset (epsilon falls over the same 40k steps);
 * ``reward_table``: potential shaping against the sparse game score, at a few budgets.
 """
 
@@ -53,10 +53,10 @@ def pixel_ablation_table(out: Path, base: dict[str, Any]) -> list[str]:
              + " | best to 100k (step) | good caught at 100k | wall-clock to 100k | train steps/s |",
              "|---|---|" + "---|" * len(MARKS) + "---|---|---|---|"]
     named = {j.name: j for j in jobs()}
-    preset = "the preset's settings (`small_cnn`, 64x64, train_freq 4)"
+    preset = "64x64 (`small_cnn`, train_freq 4; the preset before 84x84)"
     groups = {preset: [*finished(named["pix_level2"], out), *finished(named["pixabl_level2_base"], out)]}
     for j in jobs():
-        if j.group == "pixabl" and j.name != "pixabl_level2_base":
+        if j.name.startswith("pixabl_") and j.name != "pixabl_level2_base":
             groups[f"{j.note}: `{j.overrides[-1]}`"] = finished(j, out)
     for label, runs in groups.items():
         for r in runs:
@@ -66,7 +66,7 @@ def pixel_ablation_table(out: Path, base: dict[str, Any]) -> list[str]:
             best = max(h.values(), key=lambda e: e["return_mean"])
             cells = " | ".join(f"{h[m]['return_mean']:.1f}" if m in h else "" for m in MARKS)
             last = h[100_000]
-            what = label + (" (seed 0: the 400k preset run's first 100k)"
+            what = label + (" (seed 0: the 400k run's first 100k)"
                             if label == preset and r["seed"] == 0 else "")
             lines.append(f"| {what} | {r['seed']} | {cells} | {best['return_mean']:.1f} ({best['step'] // 1000}k) "
                          f"| {100 * last['catch_rate']:.0f}% | {last['wall_seconds'] / 60:.1f} min "
@@ -102,7 +102,7 @@ def reward_table(out: Path, base: dict[str, Any]) -> list[str]:
             cells = " | ".join(f"{at[m]:.1f}" if m in at else "" for m in marks)
             exp = base.get(job.row, {}).get("expert", {}).get("return_mean")
             reward = next((f"`{o}`" for o in job.overrides if o.startswith("reward=")),
-                          "`reward=sparse` (the preset)")
+                          "`reward=sparse` (the level-2 preset's)")
             what = job.note.split(",")[0] if job.note else job.group
             lines.append(f"| {what}, {job.row} | {reward} | {cells} "
                          f"| {best['return_mean']:.1f} ({best['step'] // 1000}k) "

@@ -51,7 +51,8 @@ def jobs() -> list[Job]:
         base = ARENA2X if row == "arena2x" else _level(int(row[-1]))
         steps = PIXEL_STEPS[row]
         budget = [f"total_steps={steps}"] if steps else []
-        out.append(Job(f"pix_{row}", "pixels", row, (*base, *budget)))
+        if row != "level2":  # level 2's pixel row: the 84x84 preset's runs, below
+            out.append(Job(f"pix_{row}", "pixels", row, (*base, *budget), seeds=(0, 1, 2) if row == "level1" else (0,)))
         out.append(Job(f"state_{row}", "state", row, (*base, *STATE, "reward=potential", "total_steps=20000",
                                                       "agent.learning_starts=1000", "eval.every_steps=10000"),
                        seeds=(0, 1, 2)))
@@ -78,18 +79,26 @@ def jobs() -> list[Job]:
                    seeds=(0, 1, 2), note="state vector without them (index 2 = 0, flags = colours)"))
     out.append(Job("rew_pix_level2_potential", "reward", "level2",  # the level-2 preset until reward=sparse
                    ("experiment=level2", "reward=potential", "total_steps=80000"), note="pixels, potential, 80k"))
-    # why pixels lag the state vector on level 2: one change each against the 400k preset run's
-    # first 100k steps (exploration_fraction=0.4: epsilon falls over the same 40k steps)
+    # why pixels lag the state vector on level 2: one change each against the 64x64 preset run's
+    # first 100k steps (exploration_fraction=0.4: epsilon falls over the same 40k steps).  The
+    # 64x64 preset as it was: 400k steps, epsilon over the first 10% (its pixel row until 84x84)
+    pix64 = ("experiment=level2", "preprocess=gray64_stack4", "agent.exploration_fraction=0.1", "total_steps=400000")
+    out.append(Job("pix_level2", "pix64", "level2", pix64, note="pixels 64x64, the preset before 84x84 (400k steps)"))
     pix2 = ("experiment=level2", "total_steps=100000", "agent.exploration_fraction=0.4")
+    gray64 = ("preprocess=gray64_stack4",)
     for name, change, note in (("nature", "model=nature_cnn", "Nature CNN (3 conv + 512), capacity"),
                                ("shift", "agent.augment=random_shift", "random-shift augmentation (DrQ)"),
                                ("res84", "preprocess=gray84_stack4", "84x84 frames, resolution"),
                                ("replay2", "agent.train_freq=2", "2 updates per 4 steps (replay ratio)")):
-        seeds = (0, 1, 2) if name == "res84" else (0,)  # the one change outside the noise: 3 seeds
-        out.append(Job(f"pixabl_level2_{name}", "pixabl", "level2", (*pix2, change), seeds=seeds, note=note))
-    # seeds 1 and 2 of the 64x64 settings at 100k (seed 0's is the preset run's first 100k)
-    out.append(Job("pixabl_level2_base", "pixabl", "level2", pix2, seeds=(1, 2),
-                   note="the preset's settings (`small_cnn`, 64x64, train_freq 4)"))
+        # 84x84, the one change outside the noise, run with 3 seeds, became the preset: its runs are
+        # level 2's pixel row (its overrides compose to exactly `experiment=level2`)
+        res84 = name == "res84"
+        out.append(Job(f"pixabl_level2_{name}", "pixels" if res84 else "pixabl", "level2",
+                       (*pix2, change) if res84 else (*pix2, *gray64, change), seeds=(0, 1, 2) if res84 else (0,),
+                       note=note))
+    # seeds 1 and 2 of the 64x64 settings at 100k (seed 0's is the 400k run's first 100k)
+    out.append(Job("pixabl_level2_base", "pixabl", "level2", (*pix2, *gray64), seeds=(1, 2),
+                   note="the 64x64 settings (`small_cnn`, 64x64, train_freq 4)"))
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),
