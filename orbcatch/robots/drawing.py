@@ -42,6 +42,8 @@ def draw_space(space: pymunk.Space, centre_x: float = 0.0, size: tuple[int, int]
 
 
 def write_gif(frames: list[np.ndarray], path: Path | str, fps: int = 25) -> None:
-    import imageio.v2 as imageio
+    """The run's GIF through the project's one writer (orbcatch/experiment/video.py: fast palette,
+    frame duration in ms, written through a .part file)."""
+    from orbcatch.experiment.video import write_video
 
-    imageio.mimsave(str(path), frames, duration=1.0 / fps, loop=0)
+    write_video(frames, Path(path), fps=fps)
