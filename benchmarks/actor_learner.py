@@ -32,7 +32,7 @@ TASKS: dict[str, dict[str, Any]] = {
     "cartpole": {"overrides": ["experiment=cartpole_dqn", "eval.every_steps=2500"], "key": "return_mean"},
     "level1": {"overrides": ["eval.every_steps=5000"], "key": "catch_rate"},  # the main job (python train.py)
 }
-MODES = {"loop": [], "split": ["agent.actor_learner=true"]}
+MODES = {"loop": ["agent.actor_learner=false"], "split": ["agent.actor_learner=true"]}
 
 
 def run_one(out: Path, task: str, mode: str, seed: int, extra: list[str]) -> dict[str, Any]:

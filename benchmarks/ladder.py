@@ -227,6 +227,25 @@ def band_contrast(sizes: tuple[int, ...] = (64, 32, 16, 12, 8)) -> list[str]:
     return lines
 
 
+def level3_recipe_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 3 from pixels: its 64x64 preset run against level 2's 84x84 recipe (group pix84),
+    the periodic evaluations' game score / good caught."""
+    named, steps = {j.name: j for j in jobs()}, (20_000, 40_000, 60_000, 80_000, 100_000)
+    lines = ["| level 3, pixels | seed | " + " | ".join(f"at {s // 1000}k" for s in steps) + " | final (step) |",
+             "|---|---|" + "---|" * len(steps) + "---|"]
+    for name, what in (("pix_level3", "64x64, `reward=potential`, epsilon over 8k (the preset)"),
+                       ("pix84_level3", "84x84, `reward=sparse`, epsilon over 40k (level 2's recipe)")):
+        for r in finished(named[name], out):
+            at = {h["step"]: h for h in r["history"]}
+            cells = [f"{at[s]['return_mean']:.1f} / {100 * at[s]['catch_rate']:.0f}%" if s in at else "" for s in steps]
+            lines.append(f"| {what} | {r['seed']} | " + " | ".join(cells) +
+                         f" | {r['return_mean']:.1f} / {100 * r['catch_rate']:.0f}% ({r['env_steps'] // 1000}k) |")
+    b = base.get("level3", {})
+    lines.append(f"| random / scripted expert | | {b.get('random', {}).get('return_mean', float('nan')):.1f} / "
+                 f"{b.get('expert', {}).get('return_mean', float('nan')):.1f} |" + " |" * len(steps))
+    return lines
+
+
 def collect(out: Path, images: Path) -> str:
     base = baselines(out)
     text = ["## Pixels", *ladder_table(out, base, "pixels"), "", "## State vector (MLP)",
@@ -234,6 +253,7 @@ def collect(out: Path, images: Path) -> str:
             "## Trained with and without the goal (level 4, state vector)", *cue_training_table(out), "",
             "## Ablation (level 2, pixels)", *ablation_table(out, base), "",
             "## Why pixels lag on level 2: one change each, 100,000 steps", *pixel_ablation_table(out, base), "",
+            "## Level 3 with level 2's 84x84 recipe", *level3_recipe_table(out, base), "",
             "## Reward: potential shaping vs the sparse game score", *reward_table(out, base), "",
             "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out), "",
             "## The cue band in small frames", *band_contrast()]

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
-COMMON = ["torch_threads=1", "progress=false", "eval.video=false"]
+COMMON = ["torch_threads=1", "progress=false", "eval.video=false", "agent.actor_learner=false"]  # one core per run
 STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4"]
 ARENA2X = ["experiment=arena2x"]
 LEVEL5 = "kwargs.level={base: 5}"  # evaluate.py env_set: a curriculum checkpoint on level 5
@@ -99,6 +99,12 @@ def jobs() -> list[Job]:
     # seeds 1 and 2 of the 64x64 settings at 100k (seed 0's is the 400k run's first 100k)
     out.append(Job("pixabl_level2_base", "pixabl", "level2", (*pix2, *gray64), seeds=(1, 2),
                    note="the 64x64 settings (`small_cnn`, 64x64, train_freq 4)"))
+    # level 3 with level 2's 84x84 recipe (sparse reward, epsilon over 40k of 100k steps) against
+    # its 64x64 preset (pix_level3: reward=potential, epsilon over 8k of 80k)
+    out.append(Job("pix84_level3", "pix84", "level3",
+                   ("experiment=level3", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
+                    "agent.exploration_fraction=0.4"), seeds=(0, 1, 2),
+                   note="level 3 at 84x84 with the level-2 preset's settings"))
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),

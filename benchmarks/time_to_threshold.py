@@ -42,12 +42,17 @@ TASKS: dict[str, dict[str, Any]] = {
     "level1": {"overrides": [], "key": "catch_rate"},
 }
 VARIANTS: dict[str, list[str]] = {
-    "ours": [],
+    "ours": ["agent.actor_learner=false"],  # one process (the main job's agent would split on >= 2 cores)
     "sb3": ["agent=sb3_dqn"],  # SB3's DQN on the same env pipeline, keys and evaluation (the adapter)
     # SB3 as a user would tune it: 4 envs in its DummyVecEnv (train_freq 256 env steps = 64 vector
     # steps, the same updates per env step), a batched predict per vector step
     "sb3_envs4": ["agent=sb3_dqn", "num_envs=4"],
-    "ours_envs4": ["num_envs=4"],
+    "ours_envs4": ["num_envs=4", "agent.actor_learner=false"],
+    # SB3 with the main job's settings where SB3 has them (conf/agent/dqn_pixels.yaml; it has no
+    # Double DQN): agent=sb3_dqn alone starts from dqn.yaml's (lr 2.5e-4, 1-step, learning from 5k)
+    "sb3_mainjob": ["agent=sb3_dqn", "agent.lr=5e-4", "agent.n_step=3", "agent.learning_starts=2000"],
+    # both cores: acting and learning in two processes (orbcatch/dqn/actor_learner.py), one thread each
+    "ours_split": ["agent.actor_learner=true"],
 }
 
 
@@ -101,18 +106,15 @@ def report(rows: list[dict[str, Any]], task: str) -> str:
         lines.append(f"| {r['variant']} | {r['seed']} | {r['steps_to_threshold']:,}{mark} | {r['train_seconds_to_threshold']:.0f} | "
                      f"{r['wall_seconds_to_threshold']:.0f} | {r['sps']:.0f} | {r['final_return_mean']:.1f} | "
                      f"{r['process_wall_seconds']:.0f} | {r['process_cpu_seconds']:.0f} | {r['load_average']:.1f} |")
-    ours = metrics["train_seconds_to_threshold"].get("ours")
-    if ours:
+    secs, steps = metrics["train_seconds_to_threshold"], metrics["steps_to_threshold"]
+    for mine in (v for v in variants if v.startswith("ours")):
         lines.append("")
-        for v in variants:
-            if v != "ours":
-                theirs = metrics["train_seconds_to_threshold"][v]
-                lines.append(f"Training time to threshold, IQM {v} / IQM ours: **{theirs['iqm'] / ours['iqm']:.2f}x**; "
-                             f"env steps to threshold: {metrics['steps_to_threshold'][v]['iqm'] / metrics['steps_to_threshold']['ours']['iqm']:.2f}x.")
-        for v in variants:
-            pairs = [(a["sps"], b["sps"]) for a in by["ours"] for b in by[v] if a["seed"] == b["seed"]]
-            if v != "ours" and pairs:
-                lines.append(f"Per-step speed ours / {v}, seed by seed: " + ", ".join(f"{a / b:.2f}x" for a, b in pairs))
+        for v in (v for v in variants if not v.startswith("ours")):
+            lines.append(f"Training time to threshold, IQM {v} / IQM {mine}: **{secs[v]['iqm'] / secs[mine]['iqm']:.2f}x**; "
+                         f"env steps to threshold: {steps[v]['iqm'] / steps[mine]['iqm']:.2f}x.")
+            pairs = [(a["sps"], b["sps"]) for a in by[mine] for b in by[v] if a["seed"] == b["seed"]]
+            if pairs:
+                lines.append(f"Per-step speed {mine} / {v}, seed by seed: " + ", ".join(f"{a / b:.2f}x" for a, b in pairs))
     return "\n".join(lines)
 
 

@@ -38,6 +38,7 @@ eval:
   epsilon: 0.0            # greedy evaluation
   seed: 1000000           # evaluation episodes use seeds seed, seed + 1, ...
   video: true             # a GIF of the first episode, in the run dir and TensorBoard
+  stop_at_threshold: false  # true: training stops at the first evaluation that reaches env.threshold (DQN, SB3 DQN)
   video_every: 5          # also every 5th periodic evaluation (eval_<step>.gif, TensorBoard's eval/video); 0: final only
 
 checkpoint:

@@ -23,7 +23,7 @@ import pytest
 from orbcatch.dqn.actor_learner import RemoteTraceback
 from orbcatch.dqn.agent import DQNAgent
 from orbcatch.dqn.replay import ReplayMemory
-from orbcatch.dqn.shared_replay import CONTEXT, PREFIX, SharedReplayMemory
+from orbcatch.dqn.shared_replay import CONTEXT, PREFIX, SharedReplayMemory, split_decision
 from orbcatch.errors import ConfigError
 from orbcatch.experiment.checkpoint import load_checkpoint
 from orbcatch.training import train
@@ -167,7 +167,7 @@ def test_sigterm_to_the_whole_job_saves_last_pt_stops_the_learner_and_the_resume
                                "shared memory; allowed: agent.prioritized=false or agent.actor_learner=false"),
     ("agent.weight_sync_updates=0", "agent.weight_sync_updates = 0 is out of range; allowed: an integer >= 1"),
     ("agent.actor_lead=0.5", "agent.actor_lead = 0.5 is out of range; allowed: an integer >= 1"),
-    ("agent.actor_learner=yes", "agent.actor_learner = 'yes'; allowed: true or false"),
+    ("agent.actor_learner=yes", "agent.actor_learner = 'yes'; allowed: true, false or auto"),
 ])
 def test_bad_split_keys_are_refused_in_one_line_before_any_work(tmp_path, compose_cfg, tiny_cartpole, override,
                                                                  message):
@@ -175,3 +175,25 @@ def test_bad_split_keys_are_refused_in_one_line_before_any_work(tmp_path, compos
     with pytest.raises(ConfigError) as info:
         train(compose_cfg([*tiny_cartpole, *SPLIT, override], run))
     assert str(info.value) == message and not run.exists()
+
+
+@pytest.mark.parametrize("overrides, kwargs, on, reason", [
+    ([], {}, True, "on (2 cores"),  # the main job: a 100k-step pixel run
+    ([], {"cores": 1}, False, "1 core(s)"),  # taskset -c 0, or a 1-core machine
+    ([], {"multirun": True}, False, "a sweep's job"),
+    ([], {"device": "cuda"}, False, "device cuda"),
+    (["experiment=quick"], {}, False, "total_steps < 20,000"),
+    (["env=cartpole"], {}, False, "not a pixel run"),
+    (["agent.prioritized=true"], {}, False, "prioritized replay"),
+    (["agent.actor_learner=false"], {}, False, "agent.actor_learner=false"),
+    (["agent.actor_learner=true"], {"cores": 1}, True, "agent.actor_learner=true"),
+    (["agent=dqn"], {}, False, "agent.actor_learner=false"),  # dqn.yaml: off unless asked
+])
+def test_auto_turns_the_split_on_only_where_it_was_measured_to_win(compose_cfg, overrides, kwargs, on, reason):
+    """agent.actor_learner=auto (the main job's agent): on for a single pixel run on >= 2 CPU cores of
+    >= 20k steps (1.40x there, docs/benchmark.md); off for sweeps' jobs, one core, CUDA, short runs,
+    state vectors (CartPole: 1.00x) and PER; true and false are the user's."""
+    cfg = compose_cfg(overrides)
+    args = {"device": "cpu", "cores": 2, "multirun": False, **kwargs}
+    split, why = split_decision(cfg, **args)
+    assert split is on and reason in why

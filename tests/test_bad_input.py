@@ -39,6 +39,9 @@ CASES = [  # (base, override, the key the one line must name); each one trained,
     (["agent=dqn", "env=gridworld_4x3", "progress=false"], None, "env=gridworld_4x3"),
     (DQN, "eval.video=sometimes", "eval.video = 'sometimes'"),
     (DQN, "checkpoint.save_replay=1", "checkpoint.save_replay = 1"),
+    (DQN, "eval.stop_at_threshold=1", "eval.stop_at_threshold = 1"),
+    (NFQ, "eval.stop_at_threshold=true", "eval.stop_at_threshold = True"),
+    (DQN, "env.threshold=null eval.stop_at_threshold=true", "has no env.threshold"),
 ]
 
 
@@ -46,7 +49,7 @@ CASES = [  # (base, override, the key the one line must name); each one trained,
 def test_bad_input_is_one_line_naming_the_key_before_any_work(tmp_path, compose_cfg, base, override, key):
     run_dir = tmp_path / "run"
     with pytest.raises(OrbCatchError) as err:
-        train(compose_cfg([*base, *([override] if override else [])], run_dir))
+        train(compose_cfg([*base, *(override.split() if override else [])], run_dir))
     assert key in str(err.value) and "\n" not in str(err.value)
     assert not run_dir.exists()  # no run dir, no TensorBoard file, no checkpoint
 

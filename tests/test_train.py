@@ -117,6 +117,24 @@ def test_evaluating_more_often_leaves_training_unchanged(tmp_path, agent, compos
         assert value.equal(weights[1][key]), key
 
 
+@pytest.mark.parametrize("agent", ["dqn", "sb3_dqn"])
+def test_stop_at_threshold_ends_training_at_the_first_evaluation_that_reaches_it(tmp_path, agent, compose_cfg,
+                                                                              tiny_cartpole):
+    """eval.stop_at_threshold: a threshold every evaluation reaches ends training at the first one
+    (300 of 600 steps, one history entry: the final evaluation replaces it); one none reaches
+    changes nothing."""
+    runs = {}
+    for name, threshold in (("reached", -1.0), ("never", 1e9)):
+        train(compose_cfg([*tiny_cartpole, f"agent={agent}", "eval.every_steps=200", "eval.stop_at_threshold=true",
+                           f"env.threshold={threshold}"], tmp_path / name))
+        runs[name] = json.loads((tmp_path / name / "eval.json").read_text())
+    reached, never = runs["reached"], runs["never"]
+    assert reached["env_steps"] == 200 and reached["steps_to_threshold"] == 200
+    assert [h["step"] for h in reached["history"]] == [200]
+    assert never["env_steps"] == 600 and never["steps_to_threshold"] is None
+    assert [h["step"] for h in never["history"]] == [200, 400, 600]
+
+
 @pytest.mark.parametrize("override, match", [
     ("agent.lr=-0.001", "agent.lr = -0.001 is out of range; allowed: > 0"),
     ("agent.batch_size=5000", "agent.batch_size = 5000 is larger than agent.buffer_size = 1000"),

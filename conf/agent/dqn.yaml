@@ -26,6 +26,6 @@ augment: null             # null | random_shift: shift sampled frames by up to a
 augment_pad: 4
 impl: auto                # textbook (orbcatch/dqn/agent.py) | fast (orbcatch/dqn/fast.py, same numbers) | auto: fast where it is the same computation
 agent_class: null         # your DQNAgent subclass, e.g. my_dqn.MyDQN (then the textbook update is used)
-actor_learner: false      # true: acting and learning in two processes, the replay memory shared (orbcatch/dqn/actor_learner.py, Ape-X style)
+actor_learner: false      # true: acting and learning in two processes, the replay memory shared (orbcatch/dqn/actor_learner.py, Ape-X style); auto: where it wins (dqn/shared_replay.split_decision)
 weight_sync_updates: 8    # (actor_learner) updates between copies of theta from the learner to the actor: its staleness
 actor_lead: 1             # (actor_learner) train_freq periods the actor may run ahead of the learner (keeps the replay ratio)

@@ -8,3 +8,4 @@ lr: 5.0e-4
 double_dqn: true
 n_step: 3
 learning_starts: 2000
+actor_learner: auto       # the split on where it wins: a single pixel run on >= 2 free CPU cores (false: bit-identical reruns)

@@ -208,7 +208,7 @@ def run_callback(ctx: RunContext, agent: SB3Agent, step0: int, replay: SB3Replay
             ctx.tick(step, epsilon=self.model.exploration_rate, sps=sps)
             ctx.maybe_evaluate(agent, step, replay, self.model.env, self.locals["new_obs"],
                                episode_starts=self.locals["dones"].tolist())
-            return step < ctx.cfg.total_steps  # SB3 would finish its train_freq rollout: stop at the budget
+            return not ctx.training_done(step)  # SB3 would finish its train_freq rollout: stop at the budget
 
     return RunCallback()
 

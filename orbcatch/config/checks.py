@@ -89,6 +89,18 @@ def check_common(cfg: DictConfig) -> None:
     require(is_int(e.every_steps, 0), "eval.every_steps", e.every_steps, "an integer >= 0 (0: at the end only)")
     require(is_number(e.epsilon, 0, 1), "eval.epsilon", e.epsilon, "in [0, 1]")
     require(isinstance(e.video, bool), "eval.video", e.video, "true or false")
+    stop = e.get("stop_at_threshold", False)
+    require(isinstance(stop, bool), "eval.stop_at_threshold", stop, "true or false")
+    if stop:
+        family = OmegaConf.select(cfg, "agent.family")
+        require(family in ("online", "sb3"), "eval.stop_at_threshold", stop,
+                f"false for agent={OmegaConf.select(cfg, 'agent.name')} (true: the DQN agents and agent=sb3_dqn)")
+        require(cfg.env.get("threshold") is not None, "eval.stop_at_threshold", stop,
+                f"false: env {OmegaConf.select(cfg, 'env.id')} has no env.threshold (or set env.threshold=<score>)")
+        require(not cfg.get("curriculum"), "eval.stop_at_threshold", stop,
+                "false with a curriculum (its promotions are its own thresholds)")
+        require(int(e.every_steps) > 0, "eval.stop_at_threshold", stop,
+                "false with eval.every_steps=0 (no evaluation before the end)")
     require(is_int(e.get("video_every", 0), 0), "eval.video_every", e.get("video_every"),
             "an integer >= 0 (0: only the final evaluation's GIF)")
     require(is_int(cfg.checkpoint.every_steps, 0), "checkpoint.every_steps", cfg.checkpoint.every_steps,

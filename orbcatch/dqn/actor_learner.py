@@ -5,7 +5,9 @@ works.  Here the **actor** (this process) steps the envs, acts epsilon-greedily 
 transitions, and owns everything of the run context (logging, evaluation, checkpoints); the
 **learner** (a spawned process) runs loop.py's learn and sync sections.  The replay memory's
 arrays are in shared memory (``shared_replay.py``): what the actor stores, the learner samples,
-never copied between them.  ``agent.actor_learner=true`` turns it on.
+never copied between them.  ``agent.actor_learner=true`` turns it on; ``auto`` (the main job's
+agent, conf/agent/dqn_pixels.yaml) turns it on where it was measured to win: a single pixel run on
+two or more free CPU cores (``shared_replay.split_decision``).
 
 The schedule is loop.py's, *in env steps*: the update due at env step g (every ``train_freq``
 steps after ``learning_starts``) and the target sync due at g (every ``target_update_interval``)
@@ -343,7 +345,7 @@ def train_actor_learner(ctx: RunContext) -> dict[str, Any]:
                                   "next_sync": global_step + a.target_update_interval})
         start_step, start_time = global_step, time.perf_counter()
         with LearnerProcess(ctx, agent, memory, obs_space.shape, n_actions, cadence, global_step) as learner:
-            while global_step < total_steps:
+            while not ctx.training_done(global_step):
                 learner.wait_turn(global_step)
                 learner.weights.pull(agent.q_network)  # theta as the learner last published it
                 # --- collect and store, as loop.py ---------------------------------------

@@ -7,6 +7,7 @@ logging, evaluation, checkpoints, the run's result) is the run context's
 
 from __future__ import annotations
 
+import logging
 import time
 from types import SimpleNamespace
 from typing import Any
@@ -18,15 +19,21 @@ from omegaconf import OmegaConf
 from orbcatch.config.build import vector_env
 from orbcatch.dqn.actor_learner import train_actor_learner
 from orbcatch.dqn.build import dqn_agent, replay_memory
+from orbcatch.dqn.shared_replay import split_decision
 from orbcatch.experiment.context import RunContext, TrainingDiverged
 from orbcatch.plugins import linear_schedule
 from orbcatch.plugins.checks import check_plugins
 from orbcatch.plugins.exploration import build_exploration
 
+log = logging.getLogger("orbcatch")
+
 
 def train_dqn(ctx: RunContext) -> dict[str, Any]:
     cfg = ctx.cfg
-    if cfg.agent.get("actor_learner"):  # acting and learning in two processes (Ape-X style)
+    split, why = split_decision(cfg, str(ctx.device))
+    if cfg.agent.get("actor_learner") == "auto":
+        log.info(why)
+    if split:  # acting and learning in two processes (Ape-X style)
         return train_actor_learner(ctx)
     # plain attributes: DictConfig lookups are slow in a loop that runs every env step
     a, n_envs, total_steps = SimpleNamespace(**OmegaConf.to_container(cfg.agent, resolve=True)), cfg.num_envs, cfg.total_steps
@@ -45,7 +52,7 @@ def train_dqn(ctx: RunContext) -> dict[str, Any]:
     next_update, next_sync = cadence["next_update"], cadence["next_sync"]
     start_step, start_time, last, next_log = global_step, time.perf_counter(), {}, agent.updates + 100
 
-    while global_step < total_steps:
+    while not ctx.training_done(global_step):  # total_steps (or eval.stop_at_threshold)
         # --- collect: epsilon-greedy on the online network (or the exploration plug-in) ---
         epsilon = linear_schedule(a.initial_epsilon, a.final_epsilon, exploration_steps, global_step)
         if explore is None:

@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 import torch
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
 from orbcatch.dqn.replay import ReplayMemory
 from orbcatch.errors import ConfigError
@@ -38,12 +38,45 @@ PREFIX = "orbcatch-"  # /dev/shm/orbcatch-<pid of the run>-<token>
 CONTEXT = mp.get_context("forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn")
 
 
+AUTO_MIN_STEPS = 20_000  # auto: shorter runs do not repay the learner's start (a fork server, ~3 s)
+
+
+def split_decision(cfg: DictConfig, device: str = "cpu", cores: int | None = None,
+                   multirun: bool | None = None) -> tuple[bool, str]:
+    """Whether the run uses the split, and why.  ``true``/``false`` are the user's; ``auto`` is on
+    where it was measured to win (docs/benchmark.md, "Actor/learner split"): a single run (not a
+    sweep's job, whose neighbours hold the other cores) from pixels, on the CPU, with at least two
+    cores this process may use, of at least AUTO_MIN_STEPS steps and without prioritized replay.
+    On CartPole it gained nothing (1.00x); on level-1 pixels 1.40x."""
+    a = cfg.agent
+    want = a.get("actor_learner", False)
+    if want != "auto":
+        return bool(want), "agent.actor_learner=" + str(want).lower()
+    cores = len(os.sched_getaffinity(0)) if cores is None else cores
+    multirun = _in_multirun() if multirun is None else multirun
+    pixels = OmegaConf.select(cfg, "env.kwargs.obs_type") == "pixels" or OmegaConf.select(cfg, "env.family") == "atari"
+    for ok, why in ((not multirun, "a sweep's job"), (str(device).startswith("cpu"), f"device {device}"),
+                    (cores >= 2, f"{cores} core(s) for this process"), (pixels, "not a pixel run"),
+                    (int(cfg.total_steps) >= AUTO_MIN_STEPS, f"total_steps < {AUTO_MIN_STEPS:,}"),
+                    (not a.get("prioritized", False), "prioritized replay")):
+        if not ok:
+            return False, f"agent.actor_learner=auto: off ({why})"
+    return True, f"agent.actor_learner=auto: on ({cores} cores, a single pixel run on the CPU; false: bit-identical reruns)"
+
+
+def _in_multirun() -> bool:
+    from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
+
+    return HydraConfig.initialized() and HydraConfig.get().mode == RunMode.MULTIRUN
+
+
 def check_actor_learner(cfg: DictConfig) -> None:
     """The split's keys, one line each, before any work."""
     a = cfg.agent
-    if a.get("actor_learner", False) not in (True, False):
-        raise ConfigError(f"agent.actor_learner = {a.actor_learner!r}; allowed: true or false")
-    if not a.get("actor_learner", False):
+    if a.get("actor_learner", False) not in (True, False, "auto"):
+        raise ConfigError(f"agent.actor_learner = {a.actor_learner!r}; allowed: true, false or auto")
+    if a.get("actor_learner", False) is not True:
         return
     if a.get("prioritized", False):
         raise ConfigError("agent.actor_learner = true with agent.prioritized = true: the sum tree is not in "

@@ -93,6 +93,7 @@ class RunContext:
         self.eval_tags: dict[str, Any] = {}  # added to every history entry, e.g. the curriculum level
         self.hooks = list(hooks or [])
         self.last_tick, self.sps, self.debug = 0.0, 0.0, None
+        self.reached_threshold = False  # eval.stop_at_threshold: an evaluation reached env.threshold
         for hook in self.hooks:
             hook.start(self)
 
@@ -196,6 +197,16 @@ class RunContext:
         self.logger.progress(step, sps=sps, score=self.record.recent_score(), eps=epsilon)
 
     # --- evaluation and checkpoints -----------------------------------------------------
+    @property
+    def score_key(self) -> str:
+        """What ``env.threshold`` is compared with: the catch rate on OrbCatch, the mean return elsewhere."""
+        return "catch_rate" if self.cfg.env.get("family") == "orbcatch" else "return_mean"
+
+    def training_done(self, step: int) -> bool:
+        """The loops' stopping rule: ``total_steps`` reached, or (``eval.stop_at_threshold``) an
+        evaluation that reached ``env.threshold`` -- "train until the agent is good"."""
+        return step >= self.cfg.total_steps or self.reached_threshold
+
     def maybe_evaluate(self, agent: Any, step: int, memory: Any | None = None, envs: Any | None = None,
                        obs: Any | None = None, **loop: Any) -> dict[str, Any] | None:
         """Evaluate and checkpoint when due, and stop (``last.pt``, then ``RunStopped``) when a
@@ -233,6 +244,12 @@ class RunContext:
                  f", catch rate {result['catch_rate']:.1%}" if "catch_rate" in result else "")
         if best:
             self.save(agent, step, None, "best.pt")
+        threshold = self.cfg.env.get("threshold")
+        if (self.cfg.eval.get("stop_at_threshold") and threshold is not None and not self.reached_threshold
+                and result.get(self.score_key) is not None and result[self.score_key] >= threshold):
+            self.reached_threshold = True
+            log.info("%s %.3g >= env.threshold %g at step %d: training stops here (eval.stop_at_threshold)",
+                     self.score_key, result[self.score_key], threshold, step)
         for hook in self.hooks:
             hook.after_evaluation(self, result, step)
         return result
@@ -263,12 +280,14 @@ class RunContext:
         the final evaluation (with video), ``last.pt`` again, then eval.json: the run's result."""
         self.save(agent, step, memory, "last.pt", phase="trained", loop=loop)
         result = self.evaluate(agent, step, video=bool(self.cfg.eval.video))
-        r, wall = self.record, self.record.wall_seconds()  # stopped before the GIF: encoding it is no training
+        r, wall = self.record, self.record.wall_seconds()
+        if self.reached_threshold and len(r.history) > 1 and r.history[-2]["step"] == step:
+            del r.history[-2]  # stopped at the threshold: the final evaluation replaces that step's periodic one  # stopped before the GIF: encoding it is no training
         frames = result.pop("frames", None)
         if frames:
             self.write_video(frames, step, "eval.gif")
         self.save(agent, step, memory, "last.pt", phase="evaluated", loop=loop)
-        key = "catch_rate" if self.cfg.env.get("family") == "orbcatch" else "return_mean"
+        key = self.score_key
         result.update({"agent": self.cfg.agent.name, "env": self.cfg.env.id, "seed": self.cfg.seed,
                        "env_steps": int(step), "wall_seconds": wall, "eval_seconds": r.eval_seconds,
                        "train_seconds": wall - r.eval_seconds, "sps": step / max(wall - r.eval_seconds, 1e-9),
