@@ -51,7 +51,7 @@ def jobs() -> list[Job]:
         base = ARENA2X if row == "arena2x" else _level(int(row[-1]))
         steps = PIXEL_STEPS[row]
         budget = [f"total_steps={steps}"] if steps else []
-        if row != "level2":  # level 2's pixel row: the 84x84 preset's runs, below
+        if row not in ("level2", "level3"):  # their pixel rows: the 84x84 presets' runs, below
             out.append(Job(f"pix_{row}", "pixels", row, (*base, *budget), seeds=(0, 1, 2) if row == "level1" else (0,)))
         out.append(Job(f"state_{row}", "state", row, (*base, *STATE, "reward=potential", "total_steps=20000",
                                                       "agent.learning_starts=1000", "eval.every_steps=10000"),
@@ -101,10 +101,15 @@ def jobs() -> list[Job]:
                    note="the 64x64 settings (`small_cnn`, 64x64, train_freq 4)"))
     # level 3 with level 2's 84x84 recipe (sparse reward, epsilon over 40k of 100k steps) against
     # its 64x64 preset (pix_level3: reward=potential, epsilon over 8k of 80k)
-    out.append(Job("pix84_level3", "pix84", "level3",
+    # (3 seeds, all above the 64x64 run: the level-3 preset since; the overrides compose to exactly
+    # `experiment=level3`), and the 64x64 preset as it was, with explicit overrides
+    out.append(Job("pix84_level3", "pixels", "level3",
                    ("experiment=level3", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
                     "agent.exploration_fraction=0.4"), seeds=(0, 1, 2),
                    note="level 3 at 84x84 with the level-2 preset's settings"))
+    out.append(Job("pix_level3", "pix64", "level3",
+                   ("experiment=level3", "preprocess=gray64_stack4", "reward=potential", "total_steps=80000",
+                    "agent.exploration_fraction=0.1"), note="pixels 64x64, the preset before 84x84"))
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),

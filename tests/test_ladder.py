@@ -20,7 +20,7 @@ from orbcatch.envs.render import ORB_COLOURS
 
 ROOT = Path(__file__).resolve().parents[1]
 PRESETS = {"level2": 2, "level3": 3, "level4": 4, "level5": 5, "arena2x": 2}
-STEPS = {"level2": 100_000, "level3": 80_000, "level4": 150_000, "level5": 50_000, "arena2x": 40_000}
+STEPS = {"level2": 100_000, "level3": 100_000, "level4": 150_000, "level5": 50_000, "arena2x": 40_000}
 TINY = ["total_steps=200", "agent.learning_starts=100", "agent.buffer_size=500", "eval.every_steps=0",
         "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0", "torch_threads=1", "progress=false"]
 
@@ -44,9 +44,10 @@ def test_preset_composes_to_its_level_and_measured_budget(name):
     assert cfg.preset.name == name and cfg.preset.env == cfg.hydra.runtime.choices.env
     header = (ROOT / "conf/experiment" / f"{name}.yaml").read_text().split("defaults:")[0]
     assert "Measured" in header and "min" in header  # what it reaches and in how long
-    assert dict(cfg.reward.terms) == ({} if name == "level2" else {"potential": 1.0})  # level 2: measured sparse
-    # level 2: 84x84 frames, measured ahead of 64x64 on 3 seeds (docs/ladder.md); the others keep 64x64
-    assert cfg.hydra.runtime.choices.preprocess == ("gray84_stack4" if name == "level2" else "gray64_stack4")
+    recipe84 = name in ("level2", "level3")  # measured sparse and 84x84, 3 seeds each (docs/ladder.md)
+    assert dict(cfg.reward.terms) == ({} if recipe84 else {"potential": 1.0})
+    assert cfg.hydra.runtime.choices.preprocess == ("gray84_stack4" if recipe84 else "gray64_stack4")
+    assert cfg.agent.exploration_fraction == (0.4 if recipe84 else 0.1)
 
 
 def test_a_contradicting_env_is_visible_in_the_composed_config():

@@ -10,7 +10,7 @@
 # reward=sparse: shaping toward the lowest orb (reward=potential) slows the state-vector agent
 # on this level (1.8 vs 8.5 at 40k); from pixels it was ahead at 40k-60k and level at 80k
 # (-2.6 vs -2.2), one seed each at 64x64, the potential run stopping there.
-# Reproduce: python train.py experiment=level2 (add torch_threads=1 to match).
+# Reproduce: python train.py experiment=level2 (add torch_threads=1 agent.actor_learner=false to match).
 defaults:
   - override /env: level2
   - override /reward: sparse
