@@ -94,6 +94,7 @@ class RunContext:
         self.hooks = list(hooks or [])
         self.last_tick, self.sps, self.debug = 0.0, 0.0, None
         self.reached_threshold = False  # eval.stop_at_threshold: an evaluation reached env.threshold
+        self.total_steps = int(cfg.total_steps)  # read every env step (training_done): no DictConfig lookup
         for hook in self.hooks:
             hook.start(self)
 
@@ -205,7 +206,7 @@ class RunContext:
     def training_done(self, step: int) -> bool:
         """The loops' stopping rule: ``total_steps`` reached, or (``eval.stop_at_threshold``) an
         evaluation that reached ``env.threshold`` -- "train until the agent is good"."""
-        return step >= self.cfg.total_steps or self.reached_threshold
+        return step >= self.total_steps or self.reached_threshold
 
     def maybe_evaluate(self, agent: Any, step: int, memory: Any | None = None, envs: Any | None = None,
                        obs: Any | None = None, **loop: Any) -> dict[str, Any] | None:
