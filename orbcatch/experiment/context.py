@@ -246,8 +246,8 @@ class RunContext:
         if best:
             self.save(agent, step, None, "best.pt")
         threshold = self.cfg.env.get("threshold")
-        if (self.cfg.eval.get("stop_at_threshold") and threshold is not None and not self.reached_threshold
-                and result.get(self.score_key) is not None and result[self.score_key] >= threshold):
+        if (self.cfg.eval.get("stop_at_threshold") and not self.reached_threshold
+                and self.record.steps_to_threshold(threshold, self.score_key) is not None):
             self.reached_threshold = True
             log.info("%s %.3g >= env.threshold %g at step %d: training stops here (eval.stop_at_threshold)",
                      self.score_key, result[self.score_key], threshold, step)
@@ -281,19 +281,18 @@ class RunContext:
         the final evaluation (with video), ``last.pt`` again, then eval.json: the run's result."""
         self.save(agent, step, memory, "last.pt", phase="trained", loop=loop)
         result = self.evaluate(agent, step, video=bool(self.cfg.eval.video))
-        r, wall = self.record, self.record.wall_seconds()
+        r, wall = self.record, self.record.wall_seconds()  # stopped before the GIF: encoding it is no training
         if self.reached_threshold and len(r.history) > 1 and r.history[-2]["step"] == step:
-            del r.history[-2]  # stopped at the threshold: the final evaluation replaces that step's periodic one  # stopped before the GIF: encoding it is no training
+            del r.history[-2]  # stopped at the threshold: the final evaluation replaces that step's periodic one
         frames = result.pop("frames", None)
         if frames:
             self.write_video(frames, step, "eval.gif")
         self.save(agent, step, memory, "last.pt", phase="evaluated", loop=loop)
-        key = self.score_key
         result.update({"agent": self.cfg.agent.name, "env": self.cfg.env.id, "seed": self.cfg.seed,
                        "env_steps": int(step), "wall_seconds": wall, "eval_seconds": r.eval_seconds,
                        "train_seconds": wall - r.eval_seconds, "sps": step / max(wall - r.eval_seconds, 1e-9),
                        "episodes_trained": r.episodes,
-                       "steps_to_threshold": r.steps_to_threshold(self.cfg.env.get("threshold"), key),
+                       "steps_to_threshold": r.steps_to_threshold(self.cfg.env.get("threshold"), self.score_key),
                        "history": r.history, **(extra or {})})
         result.setdefault("catch_rate", None)
         self.close()
