@@ -19,7 +19,6 @@ import torch
 from hydra.utils import get_object
 from omegaconf import DictConfig, OmegaConf
 
-from orbcatch.baselines.sb3_dqn import load_sb3_agent, train_sb3_dqn
 from orbcatch.config.build import env_factory
 from orbcatch.dqn.build import check_dqn, dqn_agent
 from orbcatch.dqn.loop import train_dqn
@@ -29,6 +28,18 @@ from orbcatch.experiment.context import RunContext
 from orbcatch.fitted_q.build import check_fitted_q, nfq_agent
 from orbcatch.fitted_q.loop import train_nfq
 from orbcatch.tabular.runner import run_tabular
+
+
+def _train_sb3(ctx: RunContext) -> dict[str, Any]:
+    from orbcatch.baselines.sb3_dqn import train_sb3_dqn  # SB3 is imported by its own runs only (~0.5 s)
+
+    return train_sb3_dqn(ctx)
+
+
+def _load_sb3(cfg: DictConfig, shape: tuple[int, ...], n: int, device: torch.device) -> Any:
+    from orbcatch.baselines.sb3_dqn import load_sb3_agent
+
+    return load_sb3_agent(cfg, device)
 
 
 class Agent(Protocol):
@@ -60,7 +71,7 @@ class AgentSpec:
 AGENTS: dict[str, AgentSpec] = {
     "online": AgentSpec(check=check_dqn, train=train_dqn, build=dqn_agent),          # dqn, double_dqn, rainbow_lite
     "nfq": AgentSpec(check=check_fitted_q, train=train_nfq, build=nfq_agent),        # nfq, fqi_trees
-    "sb3": AgentSpec(train=train_sb3_dqn, build=lambda cfg, shape, n, device: load_sb3_agent(cfg, device)),
+    "sb3": AgentSpec(train=_train_sb3, build=_load_sb3),
     "tabular": AgentSpec(run=run_tabular),                                            # the lectures' DP and TD
 }
 

@@ -67,3 +67,15 @@ def tensorboard() -> Callable[[str | Path], Any]:
 def scalars() -> Callable[[str | Path, str], list[tuple[int, float]]]:
     """``scalars(run_dir, tag)``: the logged ``(step, value)`` pairs of one scalar tag."""
     return lambda run_dir, tag: [(e.step, e.value) for e in _tensorboard(run_dir).Scalars(tag)]
+
+
+# The modules whose tests take 15-80 s each (multiruns, benchmarks, two-process runs; `./dev test`
+# prints the slowest 15).  Collected first, they start on the two workers at once instead of
+# leaving one of them a minute's tail at the end of the suite.
+LONG_FIRST = ("test_benchmark.py", "test_sweeps.py", "test_requeue.py", "test_actor_learner.py", "test_ladder.py",
+              "test_stop.py", "test_atari_env.py")
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    rank = {name: i for i, name in enumerate(LONG_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(LONG_FIRST)))  # stable: the rest keep their order

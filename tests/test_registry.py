@@ -26,6 +26,14 @@ def test_every_built_in_family_has_a_spec_and_checkpointed_ones_can_be_rebuilt()
     assert [f for f, s in AGENTS.items() if s.build is None] == ["tabular"]
 
 
+def test_train_py_starts_without_importing_sb3_which_only_its_own_runs_load():
+    code = ("import sys, train; from orbcatch.registry import AGENTS; loaded = 'stable_baselines3' in sys.modules; "
+            "AGENTS['sb3'].build; from orbcatch.baselines import sb3_dqn; "
+            "print(loaded, 'stable_baselines3' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert done.stdout.split() == ["False", "True"], done.stderr[-2000:]
+
+
 def test_a_toy_agent_registered_by_its_dotted_path_trains_through_train_py(tmp_path):
     run_dir = tmp_path / "toy"
     out = subprocess.run([sys.executable, "train.py", "env=cartpole", f"agent.family={TOY}", "agent.name=bandit",
