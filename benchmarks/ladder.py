@@ -26,7 +26,13 @@ from typing import Any
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ladder_ablations import ablation_table, pixel_ablation_table, reward_table  # noqa: E402
+from ladder_ablations import (  # noqa: E402
+    ablation_table,
+    long_table,
+    pixel_ablation_table,
+    reward_table,
+    state_diag_table,
+)
 from ladder_jobs import LEVEL5, ROOT, ROWS, compose, finished, jobs, load  # noqa: E402
 
 PROJECT = {"root": ROOT}  # the checkout whose train.py / evaluate.py run (--root)
@@ -253,6 +259,8 @@ def collect(out: Path, images: Path) -> str:
             "## Trained with and without the goal (level 4, state vector)", *cue_training_table(out), "",
             "## Ablation (level 2, pixels)", *ablation_table(out, base), "",
             "## Why pixels lag on level 2: one change each, 100,000 steps", *pixel_ablation_table(out, base), "",
+            "## Level 2's preset for longer", *long_table(out, base), "",
+            "## What speeds the multi-orb levels up (level 2, state vector)", *state_diag_table(out, base), "",
             "## Level 3 with level 2's 84x84 recipe", *level3_recipe_table(out, base), "",
             "## Reward: potential shaping vs the sparse game score", *reward_table(out, base), "",
             "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out), "",

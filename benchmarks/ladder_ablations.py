@@ -108,3 +108,51 @@ def reward_table(out: Path, base: dict[str, Any]) -> list[str]:
                          f"| {best['return_mean']:.1f} ({best['step'] // 1000}k) "
                          f"| {exp if exp is None else f'{exp:.1f}'} |")
     return lines
+
+
+def _score_row(label: str, r: dict[str, Any], marks: tuple[int, ...]) -> str:
+    at = {h["step"]: h for h in r["history"]}
+    best = max(r["history"], key=lambda h: h["return_mean"])
+    cells = " | ".join(f"{at[m]['return_mean']:.1f}" if m in at else "" for m in marks)
+    return (f"| {label} | {r['seed']} | {cells} | {best['return_mean']:.1f} ({best['step'] // 1000}k) "
+            f"| {100 * r['catch_rate']:.0f}% |")
+
+
+def _header(first: str, marks: tuple[int, ...]) -> list[str]:
+    return [f"| {first} | seed | " + " | ".join(f"at {m // 1000}k" for m in marks) + " | best (step) | good caught, last |",
+            "|---|---|" + "---|" * len(marks) + "---|---|"]
+
+
+def state_diag_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 2 from the state vector, 60k steps: the preset's agent against one change each
+    (group statediag), every evaluation's game score; then each setting's mean over its seeds
+    of the evaluations from 30k on (the part of the curve after epsilon's fall)."""
+    marks = (10_000, 20_000, 30_000, 40_000, 50_000, 60_000)
+    lines, late = _header("level 2, state vector, 60k steps", marks), {}
+    for job in (j for j in jobs() if j.group == "statediag"):
+        label = job.note + (f": `{job.extra['change']}`" if job.extra["change"] else "")
+        for r in finished(job, out):
+            lines.append(_score_row(label, r, marks))
+            late.setdefault(label, []).append([h["return_mean"] for h in r["history"] if h["step"] >= 30_000])
+    exp = base.get("level2", {}).get("expert", {}).get("return_mean")
+    lines += ["", "| level 2, state vector | seeds | mean of the evaluations at 30k-60k | each seed's |",
+              "|---|---|---|---|"]
+    for label, per_seed in late.items():
+        means = [sum(s) / len(s) for s in per_seed if s]
+        lines.append(f"| {label} | {len(means)} | {sum(means) / len(means):.1f} "
+                     f"| {', '.join(f'{m:.1f}' for m in means)} |")
+    if exp is not None:
+        lines.append(f"| scripted expert | | {exp:.1f} | |")
+    return lines
+
+
+def long_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """The level-2 preset run 2.5x longer (epsilon over the same 40k steps), beside its 100k runs."""
+    marks = (40_000, 80_000, 100_000, 150_000, 200_000, 250_000)
+    lines = _header("level 2, pixels, the preset (84x84)", marks)
+    named = {j.name: j for j in jobs()}
+    for r in finished(named["pixabl_level2_res84"], out):
+        lines.append(_score_row("100k (the preset's runs)", r, marks))
+    for r in finished(named["pix84_level2_long"], out):
+        lines.append(_score_row("250k", r, marks))
+    return lines

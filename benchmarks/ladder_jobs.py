@@ -110,6 +110,34 @@ def jobs() -> list[Job]:
     out.append(Job("pix_level3", "pix64", "level3",
                    ("experiment=level3", "preprocess=gray64_stack4", "reward=potential", "total_steps=80000",
                     "agent.exploration_fraction=0.1"), note="pixels 64x64, the preset before 84x84"))
+    # is the budget the fix at 84x84?  The level-2 preset, 2.5x longer (its 3 seeds were still rising at 100k)
+    # (epsilon over the same first 40k steps: exploration_fraction is a share of total_steps)
+    out.append(Job("pix84_level2_long", "long", "level2",
+                   ("experiment=level2", "total_steps=250000", "agent.exploration_fraction=0.16"),
+                   note="the level-2 preset for 250k steps"))
+    # what speeds the multi-orb levels up: one agent change each on level 2 from the state vector
+    # (minutes per run, 2 seeds), the candidates for a pixel run
+    diag = ("experiment=level2", *STATE, "total_steps=60000", "agent.learning_starts=1000",
+            "eval.every_steps=10000", "reward=sparse")
+    for name, change, note in (("base", (), "the preset's agent"),
+                               ("nstep10", ("agent.n_step=10",), "10-step returns"),
+                               ("freq1", ("agent.train_freq=1",), "an update every step (replay ratio 4x)"),
+                               ("freq2", ("agent.train_freq=2",), "an update every 2 steps (replay ratio 2x)"),
+                               ("dueling", ("model=dueling_mlp",), "dueling heads"),
+                               ("sync250", ("agent.target_update_interval=250",), "target sync every 250"),
+                               ("lr1e3", ("agent.lr=1e-3",), "step size 1e-3"),
+                               ("gamma97", ("agent.gamma=0.97",), "discount 0.97"),
+                               ("batch128", ("agent.batch_size=128",), "batch 128")):
+        out.append(Job(f"diag_state_level2_{name}", "statediag", "level2", (*diag, *change), seeds=(0, 1), note=note,
+                       extra={"change": " ".join(change)}))
+    # level 4 with the same recipe (epsilon over the first 40k of 150k steps), for the pixel cue test
+    out.append(Job("pix84_level4", "pix84", "level4",
+                   ("experiment=level4", "preprocess=gray84_stack4", "reward=sparse", "total_steps=150000",
+                    "agent.exploration_fraction=0.27"), seeds=(0, 1, 2),
+                   note="level 4 at 84x84 with the level-2 preset's settings"))
+    # the replay ratio from pixels: an update every env step (4x the preset's), the state vector's big change
+    out.append(Job("pix84_level2_freq1", "pix84", "level2", ("experiment=level2", "agent.train_freq=1"),
+                   seeds=(0, 1, 2), note="the level-2 preset with an update every step"))
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),
