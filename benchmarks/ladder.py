@@ -30,6 +30,7 @@ from ladder_ablations import (  # noqa: E402
     ablation_table,
     long_table,
     pixel_ablation_table,
+    pixel_replay_table,
     reward_table,
     state_diag_table,
 )
@@ -261,6 +262,7 @@ def collect(out: Path, images: Path) -> str:
             "## Why pixels lag on level 2: one change each, 100,000 steps", *pixel_ablation_table(out, base), "",
             "## Level 2's preset for longer", *long_table(out, base), "",
             "## What speeds the multi-orb levels up (level 2, state vector)", *state_diag_table(out, base), "",
+            "## More replay per env step from pixels (level 2)", *pixel_replay_table(out, base), "",
             "## Level 3 with level 2's 84x84 recipe", *level3_recipe_table(out, base), "",
             "## Reward: potential shaping vs the sparse game score", *reward_table(out, base), "",
             "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out), "",

@@ -156,3 +156,38 @@ def long_table(out: Path, base: dict[str, Any]) -> list[str]:
     for r in finished(named["pix84_level2_long"], out):
         lines.append(_score_row("250k", r, marks))
     return lines
+
+
+def tb_history(run_dir: Path) -> list[dict[str, Any]]:
+    """The evaluations a run logged to TensorBoard: the history of a run stopped before its eval.json."""
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    acc = EventAccumulator(str(run_dir / "tb"))
+    acc.Reload()
+    if "eval/return_mean" not in acc.Tags()["scalars"]:
+        return []
+    rates = {e.step: e.value for e in acc.Scalars("eval/catch_rate")}
+    return [{"step": e.step, "return_mean": e.value, "catch_rate": rates[e.step]} for e in acc.Scalars("eval/return_mean")]
+
+
+def pixel_replay_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 2 from pixels: the state vector's two winners (an update every step; batches of 128)
+    against the preset's three runs, every 10k steps.  A run stopped early (SIGTERM) is read from
+    its TensorBoard events and says where it stopped."""
+    marks = tuple(range(10_000, 100_001, 10_000))
+    lines = _header("level 2, pixels, 84x84, `reward=sparse`", marks)
+    named = {j.name: j for j in jobs()}
+    for r in finished(named["pixabl_level2_res84"], out):
+        lines.append(_score_row("the preset", r, marks))
+    for name in ("pix84_level2_freq1", "pix84_level2_batch128"):
+        job = named[name]
+        for seed in job.seeds:
+            run_dir = job.run_dir(out, seed)
+            done = {r["seed"]: r for r in finished(job, out)}
+            if seed in done:
+                lines.append(_score_row(f"{job.note}: `{job.overrides[-1]}`", done[seed], marks))
+            elif (history := tb_history(run_dir) if (run_dir / "tb").is_dir() else []):
+                r = {"seed": seed, "history": history, "catch_rate": history[-1]["catch_rate"]}
+                lines.append(_score_row(f"{job.note}: `{job.overrides[-1]}` (stopped after "
+                                        f"{history[-1]['step'] // 1000}k)", r, marks))
+    return lines

@@ -138,6 +138,8 @@ def jobs() -> list[Job]:
     # the replay ratio from pixels: an update every env step (4x the preset's), the state vector's big change
     out.append(Job("pix84_level2_freq1", "pix84", "level2", ("experiment=level2", "agent.train_freq=1"),
                    seeds=(0, 1, 2), note="the level-2 preset with an update every step"))
+    out.append(Job("pix84_level2_batch128", "pix84", "level2", ("experiment=level2", "agent.batch_size=128"),
+                   seeds=(0, 1, 2), note="the level-2 preset with batches of 128"))
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),

@@ -172,3 +172,23 @@ def test_every_ladder_benchmark_run_composes_and_passes_the_checks(tmp_path):
         names.update(job.run_dir(tmp_path, seed).name for seed in job.seeds)
     assert len(names) == sum(len(j.seeds) for j in jobs()) >= 40  # no two runs share a directory
     assert not any(tmp_path.iterdir())  # the checks wrote nothing
+
+
+def test_a_stopped_runs_history_read_from_tensorboard_is_its_eval_history(tmp_path, compose_cfg):
+    """benchmarks/ladder_ablations.tb_history: the evaluations of a run stopped before eval.json
+    (a SIGTERM'd benchmark run), read back from its TensorBoard events, are the ones eval.json has."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_ablations import tb_history
+
+    from orbcatch.training import train
+
+    state = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4"]
+    tiny = [o for o in TINY if not o.startswith(("total_steps=", "eval.every_steps="))]
+    cfg = compose_cfg([*tiny, *state, "total_steps=300", "eval.every_steps=100"], run_dir=tmp_path / "run")
+    train(cfg)
+    history = json.loads((tmp_path / "run" / "eval.json").read_text())["history"]
+    read = tb_history(tmp_path / "run")
+    assert [h["step"] for h in read] == [h["step"] for h in history] == [100, 200, 300]
+    for got, want in zip(read, history, strict=True):
+        assert got["return_mean"] == pytest.approx(want["return_mean"], abs=1e-5)
+        assert got["catch_rate"] == pytest.approx(want["catch_rate"], abs=1e-5)
