@@ -103,12 +103,14 @@ def cell(values: list[float], fmt: str = "{:.1f}") -> str:
     return f"{fmt.format(np.median(values))} [{fmt.format(min(values))}, {fmt.format(max(values))}]"
 
 
-def ladder_table(out: Path, base: dict[str, Any], group: str) -> list[str]:
-    by_row = {j.row: j for j in jobs() if j.group == group}
+def ladder_table(out: Path, base: dict[str, Any], group: str, also: dict[str, str] | None = None) -> list[str]:
+    """One row per level of ``group``'s runs (``also``: {row: job name} for rows run under another name)."""
+    named = {j.name: j for j in jobs()}
+    by_row = {j.row: j for j in jobs() if j.group == group} | {row: named[n] for row, n in (also or {}).items()}
     lines = ["| level | n | DQN game score | good caught | bad caught / ep. | env steps | wall-clock "
              "| random | expert | DQN / expert | (DQN - random) / (expert - random) |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
-    for row in ROWS:
+    for row in (r for r in ROWS if r in by_row):
         runs, b = finished(by_row[row], out), base.get(row, {})
         scores = [r["return_mean"] for r in runs]
         rnd, exp = b.get("random", {}).get("return_mean"), b.get("expert", {}).get("return_mean")
@@ -130,7 +132,9 @@ def cue_table(out: Path) -> list[str]:
     named = {j.name: j for j in jobs()}
     lines = ["| level-4 agent | cue at evaluation | game score | good caught | bad caught / ep. |",
              "|---|---|---|---|---|"]
-    for name, what in (("pix_level4", "pixels, trained seeing the band"), ("state_level4", "state vector")):
+    for name, what in (("pix_level4", "pixels, trained seeing the band"),
+                       ("pix84_level4", "pixels 84x84 (`reward=sparse`), trained seeing the band"),
+                       ("state_level4", "state vector")):
         for r in finished(named[name], out):
             for mode, value in CUE_MODES.items():
                 if name.startswith("state") and mode == "hidden":
@@ -256,7 +260,10 @@ def level3_recipe_table(out: Path, base: dict[str, Any]) -> list[str]:
 def collect(out: Path, images: Path) -> str:
     base = baselines(out)
     text = ["## Pixels", *ladder_table(out, base, "pixels"), "", "## State vector (MLP)",
-            *ladder_table(out, base, "state"), "", "## Goal cue (level 4)", *cue_table(out), "",
+            *ladder_table(out, base, "state"), "",
+            "## State vector, twice the replay ratio (train_freq 2, reward=sparse, 60k steps)",
+            *ladder_table(out, base, "state2", also={"level2": "diag_state_level2_freq2"}), "",
+            "## Goal cue (level 4)", *cue_table(out), "",
             "## Trained with and without the goal (level 4, state vector)", *cue_training_table(out), "",
             "## Ablation (level 2, pixels)", *ablation_table(out, base), "",
             "## Why pixels lag on level 2: one change each, 100,000 steps", *pixel_ablation_table(out, base), "",

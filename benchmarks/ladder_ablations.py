@@ -179,15 +179,15 @@ def pixel_replay_table(out: Path, base: dict[str, Any]) -> list[str]:
     named = {j.name: j for j in jobs()}
     for r in finished(named["pixabl_level2_res84"], out):
         lines.append(_score_row("the preset", r, marks))
-    for name in ("pix84_level2_freq1", "pix84_level2_batch128"):
+    for name in ("pix84_level2_freq1", "pix84_level2_batch128", "pix84_level2_b128shift"):
         job = named[name]
         for seed in job.seeds:
             run_dir = job.run_dir(out, seed)
             done = {r["seed"]: r for r in finished(job, out)}
             if seed in done:
-                lines.append(_score_row(f"{job.note}: `{job.overrides[-1]}`", done[seed], marks))
+                lines.append(_score_row(f"{job.note}: `{' '.join(job.overrides[1:])}`", done[seed], marks))
             elif (history := tb_history(run_dir) if (run_dir / "tb").is_dir() else []):
                 r = {"seed": seed, "history": history, "catch_rate": history[-1]["catch_rate"]}
-                lines.append(_score_row(f"{job.note}: `{job.overrides[-1]}` (stopped after "
+                lines.append(_score_row(f"{job.note}: `{' '.join(job.overrides[1:])}` (stopped after "
                                         f"{history[-1]['step'] // 1000}k)", r, marks))
     return lines

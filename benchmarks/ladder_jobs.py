@@ -140,6 +140,17 @@ def jobs() -> list[Job]:
                    seeds=(0, 1, 2), note="the level-2 preset with an update every step"))
     out.append(Job("pix84_level2_batch128", "pix84", "level2", ("experiment=level2", "agent.batch_size=128"),
                    seeds=(0, 1, 2), note="the level-2 preset with batches of 128"))
+    # DrQ's answer to more replay from pixels (Kostrikov et al. 2021): random shifts of the sampled frames
+    out.append(Job("pix84_level2_b128shift", "pix84", "level2",
+                   ("experiment=level2", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0,),
+                   note="batches of 128 with random-shift augmentation"))
+    # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
+    # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
+    for row in ("level3", "level4", "level5", "arena2x"):
+        base = ARENA2X if row == "arena2x" else _level(int(row[-1]))
+        out.append(Job(f"state2_{row}", "state2", row, (*base, *STATE, "total_steps=60000", "agent.learning_starts=1000",
+                                                         "eval.every_steps=10000", "reward=sparse", "agent.train_freq=2"),
+                       seeds=(0, 1, 2), note="state vector, train_freq 2, sparse, 60k"))
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),

@@ -192,3 +192,20 @@ def test_a_stopped_runs_history_read_from_tensorboard_is_its_eval_history(tmp_pa
     for got, want in zip(read, history, strict=True):
         assert got["return_mean"] == pytest.approx(want["return_mean"], abs=1e-5)
         assert got["catch_rate"] == pytest.approx(want["catch_rate"], abs=1e-5)
+
+
+def test_behaviour_cloning_data_is_the_experts_own_play_at_the_agents_control_rate():
+    """benchmarks/ladder_bc.py labels the training env's observations with the expert's actions:
+    played through the preset's wrappers, the expert scores exactly what evaluate_policy gives it
+    on the raw env with each action held 4 steps (the same seeds)."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_bc import demonstrations
+    from ladder_jobs import STATE
+
+    from orbcatch.envs.expert import evaluate_policy
+
+    cfg = composed("experiment=level2", *STATE)
+    obs, actions, score = demonstrations(cfg, episodes=2, seed=5)
+    assert obs.shape == (len(actions), 40) and set(actions.tolist()) <= {0, 1, 2} and len(set(actions.tolist())) == 3
+    level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
+    assert score == evaluate_policy("expert", level=level, episodes=2, seed=5, frame_skip=4)["return_mean"]
