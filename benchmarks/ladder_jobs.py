@@ -142,7 +142,7 @@ def jobs() -> list[Job]:
                    seeds=(0, 1, 2), note="the level-2 preset with batches of 128"))
     # DrQ's answer to more replay from pixels (Kostrikov et al. 2021): random shifts of the sampled frames
     out.append(Job("pix84_level2_b128shift", "pix84", "level2",
-                   ("experiment=level2", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0,),
+                   ("experiment=level2", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="batches of 128 with random-shift augmentation"))
     # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
     # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
