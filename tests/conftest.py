@@ -73,7 +73,7 @@ def scalars() -> Callable[[str | Path, str], list[tuple[int, float]]]:
 # prints the slowest 15).  Collected first, they start on the two workers at once instead of
 # leaving one of them a minute's tail at the end of the suite.
 LONG_FIRST = ("test_benchmark.py", "test_sweeps.py", "test_requeue.py", "test_actor_learner.py", "test_ladder.py",
-              "test_stop.py", "test_atari_env.py")
+              "test_stop.py", "test_atari_env.py", "test_atari_learning.py")
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
