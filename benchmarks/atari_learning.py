@@ -1,24 +1,27 @@
-"""DQN learns an Atari game on this CPU: the score rising above the random policy's within a budget
-one core can run (issue 17 item 3; lecture 002, "Deep Q-learning: the arcade game case").
+"""DQN on an Atari game at a budget this CPU can run: the periodic evaluations beside the random
+policy (issue 17 item 3; lecture 002, "Deep Q-learning: the arcade game case").
 
     python benchmarks/atari_learning.py                           # ALE/RoadRunner-v5, 50k agent steps, seed 0
-    python benchmarks/atari_learning.py --seeds 0 1 2             # more seeds (each ~1 h of one core)
+    python benchmarks/atari_learning.py --game ALE/KungFuMaster-v5 --seeds 0 1 2
     python benchmarks/atari_learning.py --collect                 # only print the table of the runs already made
+    python benchmarks/atari_learning.py --update-cost             # the CPU ms of one update: what a longer run costs
 
 Each run is ``python train.py experiment=atari_dqn env.id=<game>`` with the budget scaled down:
 ``total_steps=<steps>``, a replay memory as large as the run, learning from step 2000, epsilon
 falling 1 -> 0.01 over the first 20% of the steps, 5 evaluation episodes (epsilon 0.05, Mnih et al.'s
-evaluation policy) every 10k steps.  Road Runner is the default because its random policy scores 0
-(the coyote catches the bird at once) while running left along the road eats seeds: a short budget
-shows learning there, which Pong's 2.5M steps to a first return do not.  The table has the
-game score of every periodic evaluation beside the random policy on the same evaluation seeds.
-One torch thread, one process (``agent.actor_learner=false``); run directories in outputs/atari/.
+evaluation policy) every 10k steps.  Road Runner is the default because data-efficient agents
+leave its random score (about 0) fastest in the Atari-100k benchmark; at 50k steps with an update
+every 4 ours had not (docs/atari.md).  The table has the game score of every periodic evaluation
+beside the random policy on the same evaluation seeds.  One torch thread, one process
+(``agent.actor_learner=false``); run directories in outputs/atari/; SIGTERM stops a run with its
+``last.pt`` saved (``python train.py resume=<run dir>`` continues it).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import logging
 import sys
 from pathlib import Path
 from typing import Any
@@ -29,6 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from atari_throughput import random_score  # noqa: E402
 
 from orbcatch.config.compose import compose_config  # noqa: E402
+from orbcatch.errors import RunStopped  # noqa: E402
 from orbcatch.training import train  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -57,7 +61,10 @@ def learn(game: str, steps: int, seed: int, out: Path, **kw: Any) -> dict[str, A
         cfg = compose_config(overrides(game, steps, seed, **kw))
         with open_dict(cfg):
             cfg.run_dir = str(dest)
-        train(cfg)
+        try:
+            train(cfg)
+        except RunStopped as stop:  # SIGTERM: last.pt is saved; the message says how to continue
+            raise SystemExit(f"stopped: {stop}") from None
     return json.loads((dest / "eval.json").read_text())
 
 
@@ -74,6 +81,41 @@ def table(game: str, results: dict[int, dict[str, Any]], random: float, episodes
     return lines
 
 
+def update_cost(n: int = 40, batch: int = 32, n_actions: int = 18) -> float:
+    """Milliseconds of CPU time (this thread) of one Double-DQN update of the Nature CNN: the online
+    and target nets on s', the online net on s, a backward pass and an Adam step, one torch thread."""
+    import copy
+    import time
+
+    import torch
+    import torch.nn.functional as F
+
+    from orbcatch.dqn.networks import nature_cnn
+
+    torch.set_num_threads(1)
+    net = nature_cnn((4, 84, 84), n_actions)
+    target, opt = copy.deepcopy(net), torch.optim.Adam(net.parameters(), lr=1e-4)
+    gen = torch.Generator().manual_seed(0)
+    obs = torch.randint(0, 256, (batch, 4, 84, 84), dtype=torch.uint8, generator=gen)
+    next_obs, actions = obs.roll(1, 0), torch.randint(0, n_actions, (batch, 1), generator=gen)
+
+    def update() -> None:
+        with torch.no_grad():
+            best = net(next_obs.float() / 255).argmax(1, keepdim=True)
+            y = target(next_obs.float() / 255).gather(1, best)
+        loss = F.smooth_l1_loss(net(obs.float() / 255).gather(1, actions), y)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+
+    for _ in range(5):  # warm-up
+        update()
+    start = time.thread_time()
+    for _ in range(n):
+        update()
+    return (time.thread_time() - start) / n * 1000
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--game", default="ALE/RoadRunner-v5")
@@ -86,7 +128,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--override", nargs="*", default=[],
                         help="more train.py overrides (not in the run directory's name: give each set its own --out)")
     parser.add_argument("--collect", action="store_true", help="only print the table of the runs already made")
+    parser.add_argument("--update-cost", action="store_true", help="only print the CPU ms of one Nature-CNN update")
     args = parser.parse_args(argv)
+    if args.update_cost:
+        print(f"one Double-DQN update of the Nature CNN, batch 32, one thread: {update_cost():.1f} ms of CPU time")
+        return
+    logging.basicConfig(level=logging.INFO, format="[%(asctime)s] %(message)s", datefmt="%H:%M:%S")  # train's log
     if args.eval_every <= 0 or args.eval_every > args.steps:
         raise SystemExit(f"error: --eval-every = {args.eval_every}; allowed: 1 to --steps ({args.steps})")
     kw = {"eval_every": args.eval_every, "episodes": args.eval_episodes, "learning_starts": args.learning_starts,

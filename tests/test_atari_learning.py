@@ -51,3 +51,8 @@ def test_a_tiny_run_prints_its_evaluations_beside_random(tmp_path, capsys):
 def test_bad_input_is_one_line(tmp_path, argv, message):
     with pytest.raises(SystemExit, match=message.replace("(", r"\(").replace(")", r"\)")):
         atari_learning.main([*argv, "--out", str(tmp_path)])
+
+
+def test_the_update_cost_is_the_cpu_time_of_real_updates():
+    ms = atari_learning.update_cost(n=2, batch=4)
+    assert 0.1 < ms < 60_000  # a real forward/backward pass of 1.7M parameters on 4 frames: not free, not stuck
