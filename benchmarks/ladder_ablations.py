@@ -172,14 +172,14 @@ def tb_history(run_dir: Path) -> list[dict[str, Any]]:
 
 def pixel_replay_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2 from pixels: the state vector's two winners (an update every step; batches of 128)
-    against the preset's three runs, every 10k steps.  A run stopped early (SIGTERM) is read from
+    against the 84x84 preset's three runs before DrQ's pairing, every 10k steps.  A run stopped early (SIGTERM) is read from
     its TensorBoard events and says where it stopped."""
     marks = tuple(range(10_000, 100_001, 10_000))
     lines = _header("level 2, pixels, 84x84, `reward=sparse`", marks)
     named = {j.name: j for j in jobs()}
     for r in finished(named["pixabl_level2_res84"], out):
-        lines.append(_score_row("the preset", r, marks))
-    for name in ("pix84_level2_freq1", "pix84_level2_batch128", "pix84_level2_b128shift"):
+        lines.append(_score_row("the preset before DrQ", r, marks))
+    for name in ("pix84_level2_freq1", "pix84_level2_batch128"):  # DrQ's pairing: drq_table
         job = named[name]
         for seed in job.seeds:
             run_dir = job.run_dir(out, seed)
@@ -190,4 +190,21 @@ def pixel_replay_table(out: Path, base: dict[str, Any]) -> list[str]:
                 r = {"seed": seed, "history": history, "catch_rate": history[-1]["catch_rate"]}
                 lines.append(_score_row(f"{job.note}: `{' '.join(job.overrides[1:])}` (stopped after "
                                         f"{history[-1]['step'] // 1000}k)", r, marks))
+    return lines
+
+
+def drq_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 2 from pixels to 100k steps: DrQ's pairing (random shifts, batches of 128) against the
+    preset's three runs (batches of 32, no shifts), every 20k steps, with each run's wall-clock."""
+    marks = (20_000, 40_000, 60_000, 80_000, 100_000)
+    head = _header("level 2, pixels, 84x84, `reward=sparse`, 100k steps", marks)
+    lines = [head[0] + " wall-clock |", head[1] + "---|"]
+    named = {j.name: j for j in jobs()}
+    for name, label in (("pixabl_level2_res84", "the preset (batches of 32)"),
+                        ("pix84_level2_b128shift", "DrQ: `agent.batch_size=128 agent.augment=random_shift`")):
+        for r in finished(named[name], out):
+            lines.append(f"{_score_row(label, r, marks)} {r['wall_seconds'] / 60:.1f} min |")
+    b = base.get("level2", {})
+    lines.append(f"| random / scripted expert | | {b.get('random', {}).get('return_mean', float('nan')):.1f} / "
+                 f"{b.get('expert', {}).get('return_mean', float('nan')):.1f} |" + " |" * (len(marks) + 2))
     return lines

@@ -14,7 +14,10 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 COMMON = ["torch_threads=1", "progress=false", "eval.video=false", "agent.actor_learner=false"]  # one core per run
-STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4"]
+# level 2's preset before it took DrQ's pairing (batches of 128, random shifts): every run below that
+# was measured with it pins it, so its overrides still compose to what ran (and shifts need frames)
+BEFORE_DRQ = ("agent.batch_size=32", "agent.augment=null")
+STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4", *BEFORE_DRQ]
 ARENA2X = ["experiment=arena2x"]
 LEVEL5 = "kwargs.level={base: 5}"  # evaluate.py env_set: a curriculum checkpoint on level 5
 
@@ -63,7 +66,7 @@ def jobs() -> list[Job]:
                                ("explore", "agent.exploration_fraction=0.5", "epsilon over 50% (exploration)"),
                                ("one_orb", "env.kwargs.level.max_orbs=1", "one orb at a time (the task)")):
         out.append(Job(f"abl_level2_{name}", "ablation", "level2",
-                       ("experiment=level2", "reward=potential", "total_steps=40000", change),
+                       ("experiment=level2", *BEFORE_DRQ, "reward=potential", "total_steps=40000", change),
                        note=note))
     for row, steps, rewards in (("level2", 150_000, ("potential", "sparse", "potential_reachable")),
                                 ("level4", 60_000, ("potential", "sparse"))):
@@ -78,22 +81,21 @@ def jobs() -> list[Job]:
     out.append(Job("cuestate_level4_hidden", "cuestate", "level4", (*state4, "env.kwargs.level.show_goal_cue=false"),
                    seeds=(0, 1, 2), note="state vector without them (index 2 = 0, flags = colours)"))
     out.append(Job("rew_pix_level2_potential", "reward", "level2",  # the level-2 preset until reward=sparse
-                   ("experiment=level2", "reward=potential", "total_steps=80000"), note="pixels, potential, 80k"))
+                   ("experiment=level2", *BEFORE_DRQ, "reward=potential", "total_steps=80000"), note="pixels, potential, 80k"))
     # why pixels lag the state vector on level 2: one change each against the 64x64 preset run's
     # first 100k steps (exploration_fraction=0.4: epsilon falls over the same 40k steps).  The
     # 64x64 preset as it was: 400k steps, epsilon over the first 10% (its pixel row until 84x84)
-    pix64 = ("experiment=level2", "preprocess=gray64_stack4", "agent.exploration_fraction=0.1", "total_steps=400000")
+    pix64 = ("experiment=level2", *BEFORE_DRQ, "preprocess=gray64_stack4", "agent.exploration_fraction=0.1", "total_steps=400000")
     out.append(Job("pix_level2", "pix64", "level2", pix64, note="pixels 64x64, the preset before 84x84 (400k steps)"))
-    pix2 = ("experiment=level2", "total_steps=100000", "agent.exploration_fraction=0.4")
+    pix2 = ("experiment=level2", *BEFORE_DRQ, "total_steps=100000", "agent.exploration_fraction=0.4")
     gray64 = ("preprocess=gray64_stack4",)
     for name, change, note in (("nature", "model=nature_cnn", "Nature CNN (3 conv + 512), capacity"),
                                ("shift", "agent.augment=random_shift", "random-shift augmentation (DrQ)"),
                                ("res84", "preprocess=gray84_stack4", "84x84 frames, resolution"),
                                ("replay2", "agent.train_freq=2", "2 updates per 4 steps (replay ratio)")):
-        # 84x84, the one change outside the noise, run with 3 seeds, became the preset: its runs are
-        # level 2's pixel row (its overrides compose to exactly `experiment=level2`)
+        # 84x84, the one change outside the noise, run with 3 seeds, became the preset (until DrQ's pairing)
         res84 = name == "res84"
-        out.append(Job(f"pixabl_level2_{name}", "pixels" if res84 else "pixabl", "level2",
+        out.append(Job(f"pixabl_level2_{name}", "pixabl", "level2",
                        (*pix2, change) if res84 else (*pix2, *gray64, change), seeds=(0, 1, 2) if res84 else (0,),
                        note=note))
     # seeds 1 and 2 of the 64x64 settings at 100k (seed 0's is the 400k run's first 100k)
@@ -113,7 +115,7 @@ def jobs() -> list[Job]:
     # is the budget the fix at 84x84?  The level-2 preset, 2.5x longer (its 3 seeds were still rising at 100k)
     # (epsilon over the same first 40k steps: exploration_fraction is a share of total_steps)
     out.append(Job("pix84_level2_long", "long", "level2",
-                   ("experiment=level2", "total_steps=250000", "agent.exploration_fraction=0.16"),
+                   ("experiment=level2", *BEFORE_DRQ, "total_steps=250000", "agent.exploration_fraction=0.16"),
                    note="the level-2 preset for 250k steps"))
     # what speeds the multi-orb levels up: one agent change each on level 2 from the state vector
     # (minutes per run, 2 seeds), the candidates for a pixel run
@@ -128,7 +130,8 @@ def jobs() -> list[Job]:
                                ("lr1e3", ("agent.lr=1e-3",), "step size 1e-3"),
                                ("gamma97", ("agent.gamma=0.97",), "discount 0.97"),
                                ("batch128", ("agent.batch_size=128",), "batch 128")):
-        out.append(Job(f"diag_state_level2_{name}", "statediag", "level2", (*diag, *change), seeds=(0, 1), note=note,
+        seeds = (0, 1, 2) if name == "freq2" else (0, 1)  # freq2 is also state2's level-2 row: 3 seeds
+        out.append(Job(f"diag_state_level2_{name}", "statediag", "level2", (*diag, *change), seeds=seeds, note=note,
                        extra={"change": " ".join(change)}))
     # level 4 with the same recipe (epsilon over the first 40k of 150k steps), for the pixel cue test
     out.append(Job("pix84_level4", "pix84", "level4",
@@ -136,14 +139,18 @@ def jobs() -> list[Job]:
                     "agent.exploration_fraction=0.27"), seeds=(0, 1, 2),
                    note="level 4 at 84x84 with the level-2 preset's settings"))
     # the replay ratio from pixels: an update every env step (4x the preset's), the state vector's big change
-    out.append(Job("pix84_level2_freq1", "pix84", "level2", ("experiment=level2", "agent.train_freq=1"),
+    out.append(Job("pix84_level2_freq1", "pix84", "level2", ("experiment=level2", *BEFORE_DRQ, "agent.train_freq=1"),
                    seeds=(0, 1, 2), note="the level-2 preset with an update every step"))
-    out.append(Job("pix84_level2_batch128", "pix84", "level2", ("experiment=level2", "agent.batch_size=128"),
+    out.append(Job("pix84_level2_batch128", "pix84", "level2", ("experiment=level2", *BEFORE_DRQ, "agent.batch_size=128"),
                    seeds=(0, 1, 2), note="the level-2 preset with batches of 128"))
-    # DrQ's answer to more replay from pixels (Kostrikov et al. 2021): random shifts of the sampled frames
-    out.append(Job("pix84_level2_b128shift", "pix84", "level2",
+    # DrQ's answer to more replay from pixels (Kostrikov et al. 2021): random shifts of the sampled
+    # frames.  3 seeds ahead of the 84x84 preset's 3, it became the preset: level 2's pixel row
+    out.append(Job("pix84_level2_b128shift", "pixels", "level2",
                    ("experiment=level2", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="batches of 128 with random-shift augmentation"))
+    out.append(Job("pix84_level3_b128shift", "pix84", "level3",
+                   ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
+                   note="level 3 with DrQ's pairing"))
     # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
     # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
     for row in ("level3", "level4", "level5", "arena2x"):

@@ -48,6 +48,8 @@ def test_preset_composes_to_its_level_and_measured_budget(name):
     assert dict(cfg.reward.terms) == ({} if recipe84 else {"potential": 1.0})
     assert cfg.hydra.runtime.choices.preprocess == ("gray84_stack4" if recipe84 else "gray64_stack4")
     assert cfg.agent.exploration_fraction == (0.4 if recipe84 else 0.1)
+    drq = name == "level2"  # DrQ's pairing, 3 seeds ahead of batches of 32 without shifts (docs/ladder.md)
+    assert (cfg.agent.batch_size, cfg.agent.augment) == ((128, "random_shift") if drq else (32, None))
 
 
 def test_a_contradicting_env_is_visible_in_the_composed_config():
@@ -209,3 +211,24 @@ def test_behaviour_cloning_data_is_the_experts_own_play_at_the_agents_control_ra
     assert obs.shape == (len(actions), 40) and set(actions.tolist()) <= {0, 1, 2} and len(set(actions.tolist())) == 3
     level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
     assert score == evaluate_policy("expert", level=level, episodes=2, seed=5, frame_skip=4)["return_mean"]
+
+
+def test_the_drq_table_reads_each_runs_evaluations_and_wall_clock(tmp_path):
+    """benchmarks/ladder_ablations.drq_table: one row per finished run of the preset and of DrQ's
+    pairing, the game score at every 20k steps, the best evaluation, the last catch rate, minutes."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_ablations import drq_table
+
+    def write(name, seed, scores, rate, seconds):
+        history = [{"step": 10_000 * (i + 1), "return_mean": s} for i, s in enumerate(scores)]
+        (tmp_path / f"{name}_s{seed}").mkdir()
+        (tmp_path / f"{name}_s{seed}" / "eval.json").write_text(json.dumps(
+            {"history": history, "catch_rate": rate, "wall_seconds": seconds, "return_mean": scores[-1]}))
+
+    write("pixabl_level2_res84", 2, [-3, -2.2, -1, -0.5, -1.3, -1.3, 0, -0.7, 0.4, 0.8], 0.54, 1872)
+    write("pix84_level2_b128shift", 1, [-3.6, -2, -1.7, 1.5, 0.7, 1, 3.4, 3.3, 3.3, 5.7], 0.6815, 3510)
+    lines = drq_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
+    assert lines[0].count("| at ") == 5 and lines[0].endswith("| wall-clock |")
+    assert lines[2] == "| the preset (batches of 32) | 2 | -2.2 | -0.5 | -1.3 | -0.7 | 0.8 | 0.8 (100k) | 54% | 31.2 min |"
+    assert lines[3].endswith("| 1 | -2.0 | 1.5 | 1.0 | 3.3 | 5.7 | 5.7 (100k) | 68% | 58.5 min |")
+    assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
