@@ -240,13 +240,14 @@ def band_contrast(sizes: tuple[int, ...] = (64, 32, 16, 12, 8)) -> list[str]:
 
 
 def level3_recipe_table(out: Path, base: dict[str, Any]) -> list[str]:
-    """Level 3 from pixels: its 64x64 preset run against level 2's 84x84 recipe (group pix84),
-    the periodic evaluations' game score / good caught."""
+    """Level 3 from pixels: its 64x64 preset run against level 2's 84x84 recipe (group pix84) and
+    against that recipe with DrQ's pairing, the periodic evaluations' game score / good caught."""
     named, steps = {j.name: j for j in jobs()}, (20_000, 40_000, 60_000, 80_000, 100_000)
     lines = ["| level 3, pixels | seed | " + " | ".join(f"at {s // 1000}k" for s in steps) + " | final (step) |",
              "|---|---|" + "---|" * len(steps) + "---|"]
     for name, what in (("pix_level3", "64x64, `reward=potential`, epsilon over 8k (the preset before)"),
-                       ("pix84_level3", "84x84, `reward=sparse`, epsilon over 40k (the preset)")):
+                       ("pix84_level3", "84x84, `reward=sparse`, epsilon over 40k (the preset)"),
+                       ("pix84_level3_b128shift", "the preset with DrQ's pairing: `agent.batch_size=128 agent.augment=random_shift`")):
         for r in finished(named[name], out):
             at = {h["step"]: h for h in r["history"]}
             cells = [f"{at[s]['return_mean']:.1f} / {100 * at[s]['catch_rate']:.0f}%" if s in at else "" for s in steps]
