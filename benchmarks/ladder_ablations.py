@@ -200,7 +200,7 @@ def drq_table(out: Path, base: dict[str, Any]) -> list[str]:
     head = _header("level 2, pixels, 84x84, `reward=sparse`, 100k steps", marks)
     lines = [head[0] + " wall-clock |", head[1] + "---|"]
     named = {j.name: j for j in jobs()}
-    for name, label in (("pixabl_level2_res84", "the preset (batches of 32)"),
+    for name, label in (("pixabl_level2_res84", "the preset before DrQ (batches of 32, no shifts)"),
                         ("pix84_level2_b128shift", "DrQ: `agent.batch_size=128 agent.augment=random_shift`")):
         for r in finished(named[name], out):
             lines.append(f"{_score_row(label, r, marks)} {r['wall_seconds'] / 60:.1f} min |")

@@ -229,6 +229,6 @@ def test_the_drq_table_reads_each_runs_evaluations_and_wall_clock(tmp_path):
     write("pix84_level2_b128shift", 1, [-3.6, -2, -1.7, 1.5, 0.7, 1, 3.4, 3.3, 3.3, 5.7], 0.6815, 3510)
     lines = drq_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
     assert lines[0].count("| at ") == 5 and lines[0].endswith("| wall-clock |")
-    assert lines[2] == "| the preset (batches of 32) | 2 | -2.2 | -0.5 | -1.3 | -0.7 | 0.8 | 0.8 (100k) | 54% | 31.2 min |"
+    assert lines[2] == "| the preset before DrQ (batches of 32, no shifts) | 2 | -2.2 | -0.5 | -1.3 | -0.7 | 0.8 | 0.8 (100k) | 54% | 31.2 min |"
     assert lines[3].endswith("| 1 | -2.0 | 1.5 | 1.0 | 3.3 | 5.7 | 5.7 (100k) | 68% | 58.5 min |")
     assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
