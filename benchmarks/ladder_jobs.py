@@ -151,6 +151,11 @@ def jobs() -> list[Job]:
     out.append(Job("pix84_level3_b128shift", "pix84", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))
+    # level 4 with DrQ's pairing for the pixel cue test (100k steps, epsilon over the first 40k)
+    out.append(Job("pix84_level4_b128shift", "pix84", "level4",
+                   ("experiment=level4", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
+                    "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift"),
+                   seeds=(0, 1, 2), note="level 4 with DrQ's pairing"))
     # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
     # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
     for row in ("level3", "level4", "level5", "arena2x"):
