@@ -135,6 +135,7 @@ def cue_table(out: Path) -> list[str]:
              "|---|---|---|---|---|"]
     for name, what in (("pix_level4", "pixels, trained seeing the band"),
                        ("pix84_level4", "pixels 84x84 (`reward=sparse`), trained seeing the band"),
+                       ("pix84_level4_b128shift", "pixels 84x84, DrQ's pairing, trained seeing the band"),
                        ("state_level4", "state vector")):
         for r in finished(named[name], out):
             for mode, value in CUE_MODES.items():
@@ -151,9 +152,10 @@ def cue_table(out: Path) -> list[str]:
         if at:
             lines.append(f"| trained seeing the band, its evaluation at 80,000 steps | shown | "
                          f"{at[0]['return_mean']:.1f} | {100 * at[0]['catch_rate']:.0f}% | |")
-    for r in finished({j.name: j for j in jobs()}["pix_level4_nocue"], out):
-        lines.append(f"| trained without the band ({r['env_steps']:,} steps) | hidden | {r['return_mean']:.1f} "
-                     f"| {100 * r['catch_rate']:.0f}% | {bad_catches(r) / r['episodes']:.2f} |")
+    for name in ("pix_level4_nocue", "pix84_level4_b128shift_nocue"):
+        for r in finished(named[name], out):
+            lines.append(f"| {named[name].note}, seed {r['seed']} ({r['env_steps']:,} steps) | hidden "
+                         f"| {r['return_mean']:.1f} | {100 * r['catch_rate']:.0f}% | {bad_catches(r) / r['episodes']:.2f} |")
     return lines
 
 

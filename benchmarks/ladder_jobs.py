@@ -156,6 +156,11 @@ def jobs() -> list[Job]:
                    ("experiment=level4", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
                     "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift"),
                    seeds=(0, 1, 2), note="level 4 with DrQ's pairing"))
+    out.append(Job("pix84_level4_b128shift_nocue", "cue", "level4",
+                   ("experiment=level4", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
+                    "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift",
+                    "env.kwargs.level.show_goal_cue=false"),
+                   seeds=(0, 1, 2), note="level 4 with DrQ's pairing, trained without the cue band"))
     # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
     # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
     for row in ("level3", "level4", "level5", "arena2x"):
