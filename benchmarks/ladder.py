@@ -248,8 +248,8 @@ def level3_recipe_table(out: Path, base: dict[str, Any]) -> list[str]:
     lines = ["| level 3, pixels | seed | " + " | ".join(f"at {s // 1000}k" for s in steps) + " | final (step) |",
              "|---|---|" + "---|" * len(steps) + "---|"]
     for name, what in (("pix_level3", "64x64, `reward=potential`, epsilon over 8k (the preset before)"),
-                       ("pix84_level3", "84x84, `reward=sparse`, epsilon over 40k (the preset)"),
-                       ("pix84_level3_b128shift", "the preset with DrQ's pairing: `agent.batch_size=128 agent.augment=random_shift`")):
+                       ("pix84_level3", "84x84, `reward=sparse`, epsilon over 40k, batches of 32 (the preset before DrQ)"),
+                       ("pix84_level3_b128shift", "DrQ's pairing: `agent.batch_size=128 agent.augment=random_shift` (the preset now)")):
         for r in finished(named[name], out):
             at = {h["step"]: h for h in r["history"]}
             cells = [f"{at[s]['return_mean']:.1f} / {100 * at[s]['catch_rate']:.0f}%" if s in at else "" for s in steps]

@@ -103,14 +103,14 @@ def jobs() -> list[Job]:
                    note="the 64x64 settings (`small_cnn`, 64x64, train_freq 4)"))
     # level 3 with level 2's 84x84 recipe (sparse reward, epsilon over 40k of 100k steps) against
     # its 64x64 preset (pix_level3: reward=potential, epsilon over 8k of 80k)
-    # (3 seeds, all above the 64x64 run: the level-3 preset since; the overrides compose to exactly
-    # `experiment=level3`), and the 64x64 preset as it was, with explicit overrides
-    out.append(Job("pix84_level3", "pixels", "level3",
-                   ("experiment=level3", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
+    # (3 seeds, all above the 64x64 run: the level-3 preset until DrQ's pairing, whose settings
+    # BEFORE_DRQ pins), and the 64x64 preset as it was, with explicit overrides
+    out.append(Job("pix84_level3", "pix84", "level3",
+                   ("experiment=level3", *BEFORE_DRQ, "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
                     "agent.exploration_fraction=0.4"), seeds=(0, 1, 2),
                    note="level 3 at 84x84 with the level-2 preset's settings"))
     out.append(Job("pix_level3", "pix64", "level3",
-                   ("experiment=level3", "preprocess=gray64_stack4", "reward=potential", "total_steps=80000",
+                   ("experiment=level3", *BEFORE_DRQ, "preprocess=gray64_stack4", "reward=potential", "total_steps=80000",
                     "agent.exploration_fraction=0.1"), note="pixels 64x64, the preset before 84x84"))
     # is the budget the fix at 84x84?  The level-2 preset, 2.5x longer (its 3 seeds were still rising at 100k)
     # (epsilon over the same first 40k steps: exploration_fraction is a share of total_steps)
@@ -148,7 +148,13 @@ def jobs() -> list[Job]:
     out.append(Job("pix84_level2_b128shift", "pixels", "level2",
                    ("experiment=level2", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="batches of 128 with random-shift augmentation"))
-    out.append(Job("pix84_level3_b128shift", "pix84", "level3",
+    # 3 seeds ahead of pix84_level3's 3: the level-3 preset since, level 3's pixel row
+    # level 2's DrQ seeds were still rising at 100k: twice the budget, epsilon over the same first 40k
+    # steps, so its first 100k steps are the 100k run's (the same seed)
+    out.append(Job("pix84_level2_b128shift_long", "long", "level2",
+                   ("experiment=level2", "total_steps=200000", "agent.exploration_fraction=0.2"), seeds=(1, 2),
+                   note="the level-2 preset (DrQ's pairing) to 200k steps"))
+    out.append(Job("pix84_level3_b128shift", "pixels", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))
     # level 4 with DrQ's pairing for the pixel cue test (100k steps, epsilon over the first 40k)

@@ -48,7 +48,7 @@ def test_preset_composes_to_its_level_and_measured_budget(name):
     assert dict(cfg.reward.terms) == ({} if recipe84 else {"potential": 1.0})
     assert cfg.hydra.runtime.choices.preprocess == ("gray84_stack4" if recipe84 else "gray64_stack4")
     assert cfg.agent.exploration_fraction == (0.4 if recipe84 else 0.1)
-    drq = name == "level2"  # DrQ's pairing, 3 seeds ahead of batches of 32 without shifts (docs/ladder.md)
+    drq = name in ("level2", "level3")  # DrQ's pairing, 3 seeds ahead of batches of 32 without shifts (docs/ladder.md)
     assert (cfg.agent.batch_size, cfg.agent.augment) == ((128, "random_shift") if drq else (32, None))
 
 

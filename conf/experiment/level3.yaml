@@ -1,11 +1,12 @@
 # @package _global_
 # Level 3 from pixels: good (yellow) and bad (purple) orbs.
 # Measured (seeds 0, 1, 2, torch_threads=1, one core each of this 2-core CPU machine; docs/ladder.md):
-# 100,000 steps in 22-26 min -> game score -2.5 [-2.7, 0.7] (median [min, max]), 43% [38%, 58%]
-# of the good orbs caught; random -4.9, scripted expert 24.0.  NOT learned to the expert's level.
-# Level 2's recipe (84x84 frames, reward=sparse, epsilon over the first 40k steps).  The 64x64
-# preset it replaced (reward=potential, 80k steps, epsilon over 8k; one seed) scored -3.5 / 30%,
-# below every 84x84 seed.  From the state vector: 1.4 / 58% in 20k steps.
+# 100,000 steps in 37-58 min -> game score 6.0 [4.5, 8.7] (median [min, max]), 69% [69%, 75%]
+# of the good orbs caught; random -4.9, scripted expert 24.0: 0.25 of the expert's score, NOT learned
+# to the expert's level.  Level 2's recipe (84x84 frames, reward=sparse, epsilon over the first 40k
+# steps, DrQ's pairing: random shifts with batches of 128).  Without the shifts, batches of 32 (the
+# preset before, 22-26 min): -2.5 [-2.7, 0.7], 43% caught; every DrQ seed ended above every one of its seeds.
+# From the state vector: 13.9 / 80% in 60k steps with agent.train_freq=2 (agent.augment=null: no frames to shift).
 # Reproduce: python train.py experiment=level3 (add torch_threads=1 agent.actor_learner=false to match).
 defaults:
   - override /env: level3
@@ -16,3 +17,5 @@ preset: {name: level3, env: level3}  # what the preset is for: env=<other> contr
 total_steps: 100000
 agent:
   exploration_fraction: 0.4   # epsilon 1 -> 0.02 over the first 40k steps, as the runs above
+  batch_size: 128             # DrQ's pairing: 4x the samples per update ...
+  augment: random_shift       # ... each frame shifted by up to agent.augment_pad=4 pixels (dqn/augment.py)
