@@ -1,7 +1,7 @@
 # @package _global_
 # Level 3 from pixels: good (yellow) and bad (purple) orbs.
 # Measured (seeds 0, 1, 2, torch_threads=1, one core each of this 2-core CPU machine; docs/ladder.md):
-# 100,000 steps in 37-58 min -> game score 6.0 [4.5, 8.7] (median [min, max]), 69% [69%, 75%]
+# 100,000 steps in 37-58 min -> game score 6.0 [4.5, 8.7] (median [min, max]), 70% [69%, 75%]
 # of the good orbs caught; random -4.9, scripted expert 24.0: 0.25 of the expert's score, NOT learned
 # to the expert's level.  Level 2's recipe (84x84 frames, reward=sparse, epsilon over the first 40k
 # steps, DrQ's pairing: random shifts with batches of 128).  Without the shifts, batches of 32 (the
