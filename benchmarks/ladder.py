@@ -23,8 +23,6 @@ import time
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ladder_ablations import (  # noqa: E402
     ablation_table,
@@ -35,15 +33,20 @@ from ladder_ablations import (  # noqa: E402
     reward_table,
     state_diag_table,
 )
-from ladder_jobs import LEVEL5, ROOT, ROWS, compose, finished, jobs, load  # noqa: E402
-
-PROJECT = {"root": ROOT}  # the checkout whose train.py / evaluate.py run (--root)
-CUE_MODES = {"shown": None, "hidden": "false", "wrong": "wrong", "frozen": "frozen"}
-
-
-def bad_catches(result: dict[str, Any]) -> int:
-    """Bad orbs caught, exactly: game score = catches - misses - bad catches, summed over episodes."""
-    return int(round(result["catches"] - result["misses"] - sum(result["scores"])))
+from ladder_cue import band_contrast, cue_table, cue_training_table, paired_cue_table  # noqa: E402
+from ladder_jobs import (  # noqa: E402
+    LEVEL5,
+    PROJECT,
+    ROOT,
+    ROWS,
+    bad_catches,
+    cell,
+    compose,
+    evaluate,
+    finished,
+    jobs,
+    load,
+)
 
 
 def run(groups: list[str], out: Path, only: list[str] | None = None) -> None:
@@ -86,24 +89,6 @@ def baselines(out: Path) -> dict[str, Any]:
     return cached
 
 
-def evaluate(run_dir: str, dest: Path, env_set: list[str]) -> dict[str, Any] | None:
-    """``evaluate.py`` on a run's last checkpoint (cached in ``dest``)."""
-    if load(dest / "eval_last.json") is None and Path(run_dir, "checkpoints", "last.pt").is_file():
-        sets = "[" + ",".join(f"'{s}'" for s in env_set) + "]"
-        subprocess.run([sys.executable, "evaluate.py", f"checkpoint={run_dir}", "which=last", "episodes=10",
-                        "seed=1000000", "video=false", f"out={dest}", f"env_set={sets}"],
-                       cwd=PROJECT["root"], check=False, capture_output=True)
-    return load(dest / "eval_last.json")
-
-
-def cell(values: list[float], fmt: str = "{:.1f}") -> str:
-    if not values:
-        return "not run"
-    if len(values) == 1:
-        return fmt.format(values[0])
-    return f"{fmt.format(np.median(values))} [{fmt.format(min(values))}, {fmt.format(max(values))}]"
-
-
 def ladder_table(out: Path, base: dict[str, Any], group: str, also: dict[str, str] | None = None) -> list[str]:
     """One row per level of ``group``'s runs (``also``: {row: job name} for rows run under another name)."""
     named = {j.name: j for j in jobs()}
@@ -124,50 +109,6 @@ def ladder_table(out: Path, base: dict[str, Any], group: str, also: dict[str, st
             f"| {cell([r['wall_seconds'] / 60 for r in runs], '{:.1f} min')} "
             f"| {rnd if rnd is None else f'{rnd:.1f}'} | {exp if exp is None else f'{exp:.1f}'} "
             f"| {cell(frac, '{:.2f}')} | {cell(norm, '{:.2f}')} |")
-    return lines
-
-
-def cue_table(out: Path) -> list[str]:
-    """Level 4 agents evaluated with the cue shown, hidden, wrong or frozen (evaluate.py env_set).
-    The state vector has no band: its goal entries show the same lie (wrong, frozen)."""
-    named = {j.name: j for j in jobs()}
-    lines = ["| level-4 agent | cue at evaluation | game score | good caught | bad caught / ep. |",
-             "|---|---|---|---|---|"]
-    for name, what in (("pix_level4", "pixels, trained seeing the band"),
-                       ("pix84_level4", "pixels 84x84 (`reward=sparse`), trained seeing the band"),
-                       ("pix84_level4_b128shift", "pixels 84x84, DrQ's pairing, trained seeing the band"),
-                       ("state_level4", "state vector")):
-        for r in finished(named[name], out):
-            for mode, value in CUE_MODES.items():
-                if name.startswith("state") and mode == "hidden":
-                    continue
-                env_set = [] if value is None else [f"kwargs.level.show_goal_cue={value}"]
-                res = evaluate(r["run_dir"], out / "cue_evals" / f"{name}_s{r['seed']}_{mode}", env_set)
-                if res:
-                    lines.append(f"| {what}, seed {r['seed']} ({res['env_steps']:,} steps) | {mode} | "
-                                 f"{res['return_mean']:.1f} | {100 * res['catch_rate']:.0f}% | "
-                                 f"{bad_catches(res) / res['episodes']:.2f} |")
-    for r in finished(named["pix_level4"], out):
-        at = [h for h in r["history"] if h["step"] == 80_000]
-        if at:
-            lines.append(f"| trained seeing the band, its evaluation at 80,000 steps | shown | "
-                         f"{at[0]['return_mean']:.1f} | {100 * at[0]['catch_rate']:.0f}% | |")
-    for name in ("pix_level4_nocue", "pix84_level4_b128shift_nocue"):
-        for r in finished(named[name], out):
-            lines.append(f"| {named[name].note}, seed {r['seed']} ({r['env_steps']:,} steps) | hidden "
-                         f"| {r['return_mean']:.1f} | {100 * r['catch_rate']:.0f}% | {bad_catches(r) / r['episodes']:.2f} |")
-    return lines
-
-
-def cue_training_table(out: Path) -> list[str]:
-    """Level 4 from the state vector trained with and without its goal entries, 3 seeds each."""
-    lines = ["| level-4 agent, 60,000 steps, reward=sparse | seeds | game score | good caught | bad caught / ep. |",
-             "|---|---|---|---|---|"]
-    for job in (j for j in jobs() if j.group == "cuestate"):
-        runs = finished(job, out)
-        lines.append(f"| {job.note} | {len(runs)} | {cell([r['return_mean'] for r in runs])} "
-                     f"| {cell([100 * r['catch_rate'] for r in runs], '{:.0f}%')} "
-                     f"| {cell([bad_catches(r) / r['episodes'] for r in runs], '{:.2f}')} |")
     return lines
 
 
@@ -218,29 +159,6 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> None:
     fig.savefig(path, dpi=80)
 
 
-def band_contrast(sizes: tuple[int, ...] = (64, 32, 16, 12, 8)) -> list[str]:
-    """Gray value of the cue band in the network's input (cv2 INTER_AREA resize of the 84x84
-    frame, as gymnasium's ResizeObservation) for each goal colour: does a small frame hide it?"""
-    import cv2
-    import gymnasium as gym
-
-    import orbcatch  # noqa: F401  (registers the env)
-
-    lines = ["| network input | band gray, colour 0 good | band gray, colour 1 good | background |",
-             "|---|---|---|---|"]
-    env = gym.make("orbcatch/OrbCatch-v0", level=4).unwrapped
-    env.reset(seed=0)
-    for size in sizes:
-        rows = []
-        for goal in (0, 1):
-            env.goal = goal
-            gray = cv2.cvtColor(env._observation(), cv2.COLOR_RGB2GRAY)
-            rows.append(cv2.resize(gray, (size, size), interpolation=cv2.INTER_AREA))
-        lines.append(f"| {size}x{size} | {rows[0][0, size // 2]} | {rows[1][0, size // 2]} "
-                     f"| {rows[0][size // 2, size // 2]} |")
-    return lines
-
-
 def level3_recipe_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 3 from pixels: its 64x64 preset run against level 2's 84x84 recipe (group pix84) and
     against that recipe with DrQ's pairing, the periodic evaluations' game score / good caught."""
@@ -268,6 +186,7 @@ def collect(out: Path, images: Path) -> str:
             "## State vector, twice the replay ratio (train_freq 2, reward=sparse, 60k steps)",
             *ladder_table(out, base, "state2", also={"level2": "diag_state_level2_freq2"}), "",
             "## Goal cue (level 4)", *cue_table(out), "",
+            "## Goal cue, paired (level 4, pixels, DrQ's pairing, 50 episodes)", *paired_cue_table(out), "",
             "## Trained with and without the goal (level 4, state vector)", *cue_training_table(out), "",
             "## Ablation (level 2, pixels)", *ablation_table(out, base), "",
             "## Why pixels lag on level 2: one change each, 100,000 steps", *pixel_ablation_table(out, base), "",

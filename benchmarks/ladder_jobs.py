@@ -2,17 +2,24 @@
 
 Every run is ``python train.py <overrides> seed=S torch_threads=1 progress=false
 eval.video=false run_dir=<out>/<name>``; evaluations use the config's protocol (10 greedy
-episodes, seeds 1000000...).  The budgets are the measured ones of docs/ladder.md.
+episodes, seeds 1000000...).  The budgets are the measured ones of docs/ladder.md.  Below the
+jobs: the helpers that read a finished run (``finished``), evaluate its checkpoint
+(``evaluate``) and format a table cell, shared by ladder.py and the table modules.
 """
 
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parents[1]
+PROJECT = {"root": ROOT}  # the checkout whose train.py / evaluate.py run (ladder.py --root)
 COMMON = ["torch_threads=1", "progress=false", "eval.video=false", "agent.actor_learner=false"]  # one core per run
 # level 2's preset before it took DrQ's pairing (batches of 128, random shifts): every run below that
 # was measured with it pins it, so its overrides still compose to what ran (and shifts need frames)
@@ -201,3 +208,27 @@ def compose(overrides: list[str] | tuple[str, ...]) -> Any:
 
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base=None):
         return hydra_compose("config", overrides=list(overrides))
+
+
+def bad_catches(result: dict[str, Any]) -> int:
+    """Bad orbs caught, exactly: game score = catches - misses - bad catches, summed over episodes."""
+    return int(round(result["catches"] - result["misses"] - sum(result["scores"])))
+
+
+def evaluate(run_dir: str, dest: Path, env_set: list[str], episodes: int = 10,
+             seed: int = 1_000_000) -> dict[str, Any] | None:
+    """``evaluate.py`` on a run's last checkpoint (cached in ``dest``)."""
+    if load(dest / "eval_last.json") is None and Path(run_dir, "checkpoints", "last.pt").is_file():
+        sets = "[" + ",".join(f"'{s}'" for s in env_set) + "]"
+        subprocess.run([sys.executable, "evaluate.py", f"checkpoint={run_dir}", "which=last", f"episodes={episodes}",
+                        f"seed={seed}", "video=false", f"out={dest}", f"env_set={sets}"],
+                       cwd=PROJECT["root"], check=False, capture_output=True)
+    return load(dest / "eval_last.json")
+
+
+def cell(values: list[float], fmt: str = "{:.1f}") -> str:
+    if not values:
+        return "not run"
+    if len(values) == 1:
+        return fmt.format(values[0])
+    return f"{fmt.format(np.median(values))} [{fmt.format(min(values))}, {fmt.format(max(values))}]"

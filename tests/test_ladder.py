@@ -232,3 +232,36 @@ def test_the_drq_table_reads_each_runs_evaluations_and_wall_clock(tmp_path):
     assert lines[2] == "| the preset before DrQ (batches of 32, no shifts) | 2 | -2.2 | -0.5 | -1.3 | -0.7 | 0.8 | 0.8 (100k) | 54% | 31.2 min |"
     assert lines[3].endswith("| 1 | -2.0 | 1.5 | 1.0 | 3.3 | 5.7 | 5.7 (100k) | 68% | 58.5 min |")
     assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
+
+
+def test_the_paired_cue_table_tests_each_mode_against_the_band_shown(tmp_path):
+    """benchmarks/ladder_cue.paired_cue_table: per mode the mean +- standard error of the scores, the
+    mean per-seed difference from ``shown`` and the two-sided signed-rank p-value, here by hand: three
+    seeds all 2 lower give p = 2 / 2^3 = 0.25; the random agent's row is played on the same seeds."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_cue import paired_cue_table
+
+    run = tmp_path / "pix84_level4_b128shift_s0"
+    run.mkdir()
+    (run / "eval.json").write_text(json.dumps({"return_mean": -3.0}))
+    scores = {"shown": [-3, -2, -4], "hidden": [-3, -2, -4], "wrong": [-5, -4, -6], "frozen": [-4, -1, -4]}
+    for mode, s in scores.items():
+        dest = tmp_path / "cue_paired" / f"pix84_level4_b128shift_s0_{mode}"
+        dest.mkdir(parents=True)
+        result = {"scores": s, "episodes": 3, "env_steps": 100_000, "catch_rate": 0.4, "catches": 10, "misses": 15}
+        (dest / "eval_last.json").write_text(json.dumps(result))
+    lines = paired_cue_table(tmp_path, episodes=3)
+    # bad caught / episode = (catches - misses - sum of scores) / episodes: (10 - 15 + 9) / 3
+    assert lines[2].endswith("| shown | -3.00 +- 0.58 | 40% | 1.33 |  |  |")
+    assert lines[3].endswith("| hidden | -3.00 +- 0.58 | 40% | 1.33 | +0.00 |  |")  # equal: no test
+    assert lines[4].endswith("| wrong | -5.00 +- 0.58 | 40% | 3.33 | -2.00 | 0.250 |")
+    assert lines[5].endswith("| frozen | -3.00 +- 1.00 | 40% | 1.33 | +0.00 | 1.000 |")  # -1, +1, 0: no shift
+    random = evaluate_policy_scores("random", 4, 3, 2_000_000)
+    assert lines[6].startswith(f"| random (the same seeds) | shown | {np.mean(random):.2f} +- ")
+    assert len(lines) == 9
+
+
+def evaluate_policy_scores(name, level, episodes, seed):
+    from orbcatch.envs.expert import evaluate_policy
+
+    return evaluate_policy(name, level=level, episodes=episodes, seed=seed)["scores"]
