@@ -8,7 +8,8 @@
 runs are collected, never rerun.  ``collect`` reads the run directories, evaluates the random
 agent and the scripted expert (``orbcatch.envs.expert``) on the same evaluation episodes
 (``eval.seed``, ``eval.episodes``, the run's frame skip), runs ``evaluate.py`` for the goal-cue
-test (level 4 with the band hidden, wrong or frozen) and for the curriculum runs on level 5,
+test (level 4 with the band hidden, wrong or frozen, also paired over 50 episodes:
+``benchmarks/ladder_cue.py``) and for the curriculum runs on level 5,
 and writes ``ladder_tables.md`` and the learning-curve picture ``docs/images/ladder_curves.png``.
 Cells are the median and [min, max] over the seeds that finished (``n`` says how many).
 """

@@ -168,7 +168,7 @@ def jobs() -> list[Job]:
     out.append(Job("pix84_level4_b128shift", "pix84", "level4",
                    ("experiment=level4", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
                     "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift"),
-                   seeds=(0, 1, 2), note="level 4 with DrQ's pairing"))
+                   seeds=(0, 1, 2), note="pixels 84x84, DrQ's pairing"))
     out.append(Job("pix84_level4_b128shift_nocue", "cue", "level4",
                    ("experiment=level4", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
                     "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift",
