@@ -2,7 +2,8 @@
 policy (issue 17 item 3; lecture 002, "Deep Q-learning: the arcade game case").
 
     python benchmarks/atari_learning.py                           # ALE/RoadRunner-v5, 50k agent steps, seed 0
-    python benchmarks/atari_learning.py --game ALE/KungFuMaster-v5 --seeds 0 1 2
+    python benchmarks/atari_learning.py --game ALE/KungFuMaster-v5 --steps 60000 --out outputs/atari_f1 \
+        --override agent.train_freq=1 agent.exploration_fraction=0.5  # learned: 5480 vs random 500, 64 min
     python benchmarks/atari_learning.py --collect                 # only print the table of the runs already made
     python benchmarks/atari_learning.py --update-cost             # the CPU ms of one update: what a longer run costs
 
@@ -68,15 +69,18 @@ def learn(game: str, steps: int, seed: int, out: Path, **kw: Any) -> dict[str, A
     return json.loads((dest / "eval.json").read_text())
 
 
-def table(game: str, results: dict[int, dict[str, Any]], random: float, episodes: int) -> list[str]:
-    """Markdown: one row per seed, the game score at each periodic evaluation, and the random policy."""
+def table(game: str, results: dict[int, dict[str, Any]], random: float, episodes: int,
+          extra: tuple[str, ...] = ()) -> list[str]:
+    """Markdown: one row per seed, the game score at each periodic evaluation, and the random policy
+    (``extra``: the --override values, named in the rows' label)."""
+    label = "DQN, `experiment=atari_dqn` scaled" + (f", `{' '.join(extra)}`" if extra else "")
     marks = sorted({h["step"] for r in results.values() for h in r["history"]})
     lines = [f"| {game} | seed | " + " | ".join(f"at {m // 1000}k" if m % 1000 == 0 else f"at {m}" for m in marks) + " | wall-clock |",
              "|---|---|" + "---|" * len(marks) + "---|"]
     for seed, r in sorted(results.items()):
         at = {h["step"]: h["return_mean"] for h in r["history"]}
         cells = " | ".join(f"{at[m]:.0f}" if m in at else "" for m in marks)
-        lines.append(f"| DQN, `experiment=atari_dqn` scaled | {seed} | {cells} | {r['wall_seconds'] / 60:.0f} min |")
+        lines.append(f"| {label} | {seed} | {cells} | {r['wall_seconds'] / 60:.0f} min |")
     lines.append(f"| random policy ({episodes} episodes, the same seeds) | | {random:.0f} |" + " |" * len(marks))
     return lines
 
@@ -151,7 +155,7 @@ def main(argv: list[str] | None = None) -> None:
         raise SystemExit(f"error: no finished run of {args.game} at {args.steps} steps in {args.out}; "
                          "allowed: run without --collect first")
     random, _, _ = random_score(args.game, args.eval_episodes, int(compose_config([]).eval.seed))
-    print("\n".join(table(args.game, results, random, args.eval_episodes)))
+    print("\n".join(table(args.game, results, random, args.eval_episodes, tuple(args.override))))
 
 
 if __name__ == "__main__":

@@ -37,6 +37,7 @@ def test_a_tiny_run_prints_its_evaluations_beside_random(tmp_path, capsys):
     lines = capsys.readouterr().out.strip().splitlines()
     assert lines[0] == f"| {GAME} | seed | at 150 | at 300 | wall-clock |"
     row = lines[2].split(" | ")
+    assert row[0] == "| DQN, `experiment=atari_dqn` scaled, `agent.batch_size=8 env.max_episode_steps=400`"
     assert row[1] == "0" and row[2:4] == [f"{h['return_mean']:.0f}" for h in result["history"]]
     random, _, _ = random_score(GAME, 1, int(compose_config([]).eval.seed))
     assert lines[3].startswith(f"| random policy (1 episodes, the same seeds) | | {random:.0f} |")
