@@ -27,6 +27,7 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ladder_ablations import (  # noqa: E402
     ablation_table,
+    drq_long_table,
     drq_table,
     long_table,
     pixel_ablation_table,
@@ -195,6 +196,7 @@ def collect(out: Path, images: Path) -> str:
             "## What speeds the multi-orb levels up (level 2, state vector)", *state_diag_table(out, base), "",
             "## More replay per env step from pixels (level 2)", *pixel_replay_table(out, base), "",
             "## DrQ's pairing to 100k steps (level 2, pixels)", *drq_table(out, base), "",
+            "## DrQ's level-2 preset to 200k steps", *drq_long_table(out, base), "",
             "## Level 3 with level 2's 84x84 recipe", *level3_recipe_table(out, base), "",
             "## Reward: potential shaping vs the sparse game score", *reward_table(out, base), "",
             "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out), "",

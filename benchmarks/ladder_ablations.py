@@ -158,6 +158,20 @@ def long_table(out: Path, base: dict[str, Any]) -> list[str]:
     return lines
 
 
+def drq_long_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 2's DrQ preset to 200k steps (epsilon over the same first 40k) beside its 100k runs."""
+    marks = (50_000, 100_000, 120_000, 140_000, 160_000, 180_000, 200_000)
+    lines = _header("level 2, pixels, the preset (DrQ's pairing)", marks)
+    named = {j.name: j for j in jobs()}
+    for name, label in (("pix84_level2_b128shift", "100k (the preset's runs)"), ("pix84_level2_b128shift_long", "200k")):
+        for r in finished(named[name], out):
+            lines.append(_score_row(label, r, marks))
+    b = base.get("level2", {})
+    lines.append(f"| random / scripted expert | | {b.get('random', {}).get('return_mean', float('nan')):.1f} / "
+                 f"{b.get('expert', {}).get('return_mean', float('nan')):.1f} |" + " |" * (len(marks) + 1))
+    return lines
+
+
 def tb_history(run_dir: Path) -> list[dict[str, Any]]:
     """The evaluations a run logged to TensorBoard: the history of a run stopped before its eval.json."""
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator

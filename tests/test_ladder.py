@@ -265,3 +265,23 @@ def evaluate_policy_scores(name, level, episodes, seed):
     from orbcatch.envs.expert import evaluate_policy
 
     return evaluate_policy(name, level=level, episodes=episodes, seed=seed)["scores"]
+
+
+def test_the_drq_long_table_sets_the_200k_run_beside_the_100k_runs(tmp_path):
+    """benchmarks/ladder_ablations.drq_long_table: the 200k run's evaluations at 50k-200k, its best
+    evaluation and last catch rate, under the 100k runs' rows (empty cells past 100k)."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_ablations import drq_long_table
+
+    def write(name, seed, scores, rate):
+        history = [{"step": 10_000 * (i + 1), "return_mean": s} for i, s in enumerate(scores)]
+        (tmp_path / f"{name}_s{seed}").mkdir()
+        (tmp_path / f"{name}_s{seed}" / "eval.json").write_text(json.dumps(
+            {"history": history, "catch_rate": rate, "return_mean": scores[-1]}))
+
+    write("pix84_level2_b128shift", 1, [float(i) for i in range(10)], 0.68)
+    write("pix84_level2_b128shift_long", 1, [float(i) for i in range(20)], 0.754)
+    lines = drq_long_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
+    assert lines[2] == "| 100k (the preset's runs) | 1 | 4.0 | 9.0 |  |  |  |  |  | 9.0 (100k) | 68% |"
+    assert lines[3] == "| 200k | 1 | 4.0 | 9.0 | 11.0 | 13.0 | 15.0 | 17.0 | 19.0 | 19.0 (200k) | 75% |"
+    assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
