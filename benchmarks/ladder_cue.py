@@ -8,13 +8,14 @@ value in small frames (does a small input hide it?).
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ladder_jobs import bad_catches, cell, compose, evaluate, finished, jobs  # noqa: E402
+from ladder_jobs import bad_catches, cell, compose, evaluate, finished, jobs, load  # noqa: E402
 
 CUE_MODES = {"shown": None, "hidden": "false", "wrong": "wrong", "frozen": "frozen"}
 
@@ -117,18 +118,27 @@ def paired_cue_table(out: Path, job: str = "pix84_level4_b128shift", episodes: i
             diff = "" if shown is None or mode == "shown" else f"{np.mean(scores - shown):+.2f}"
             p = "" if not diff or np.all(scores == shown) else _p(wilcoxon(scores, shown).pvalue)
             lines.append(f"| {named[job].note}, seed {r['seed']} ({res['env_steps']:,} steps) | {mode} "
-                         f"| {scores.mean():.2f} +- {scores.std(ddof=1) / np.sqrt(len(scores)):.2f} "
+                         f"| {_mean_se(scores)} "
                          f"| {100 * res['catch_rate']:.0f}% | {bad_catches(res) / res['episodes']:.2f} | {diff} | {p} |")
-    cfg = compose(named[job].overrides)
-    level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
-    for name in ("random", "expert", "expert_cue"):
-        res = evaluate_policy(name, level=level, episodes=episodes, seed=seed, frame_skip=int(cfg.preprocess.frame_skip),
-                              max_episode_steps=int(cfg.env.max_episode_steps))
-        scores = np.asarray(res["scores"], dtype=float)
-        lines.append(f"| {name} (the same seeds) | shown | {scores.mean():.2f} +- "
-                     f"{scores.std(ddof=1) / np.sqrt(len(scores)):.2f} | {100 * res['catch_rate']:.0f}% "
-                     f"| {res['bad_catches'] / episodes:.2f} | | |")
+    cache = out / "cue_paired" / f"baselines_{episodes}_{seed}.json"
+    policies = load(cache)
+    if policies is None:
+        cfg = compose(named[job].overrides)
+        level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
+        policies = {name: evaluate_policy(name, level=level, episodes=episodes, seed=seed,
+                                          frame_skip=int(cfg.preprocess.frame_skip),
+                                          max_episode_steps=int(cfg.env.max_episode_steps))
+                    for name in ("random", "expert", "expert_cue")}
+        cache.parent.mkdir(parents=True, exist_ok=True)
+        cache.write_text(json.dumps(policies, indent=1))
+    for name, res in policies.items():
+        lines.append(f"| {name} (the same seeds) | shown | {_mean_se(np.asarray(res['scores'], dtype=float))} "
+                     f"| {100 * res['catch_rate']:.0f}% | {res['bad_catches'] / episodes:.2f} | | |")
     return lines
+
+
+def _mean_se(scores: np.ndarray) -> str:
+    return f"{scores.mean():.2f} +- {scores.std(ddof=1) / np.sqrt(len(scores)):.2f}"
 
 
 def _p(p: float) -> str:
