@@ -5,8 +5,8 @@
 # -2.6 / 38% at 60k); random -5.4, scripted expert 23.6.  NOT learned within this budget, and
 # the agent ignores the band (wrong band at evaluation: -4.2).  Level 3's recipe (84x84, sparse,
 # DrQ's pairing: preprocess=gray84_stack4 reward=sparse total_steps=100000 agent.exploration_fraction=0.4
-# agent.batch_size=128 agent.augment=random_shift), seed 0, 34 min: -2.8 / 38%, and it reads the band
-# (always wrong: 1.6 points lower on 50 paired seeds).  From the state vector (seed 0): -0.4 /
+# agent.batch_size=128 agent.augment=random_shift), seeds 0 and 1, 34-45 min: -2.8 and -3.5; seed 0 reads
+# the band (always wrong: 1.6 points lower on 50 paired seeds), seed 1 barely (0.5).  From the state vector (seed 0): -0.4 /
 # 50% in 20k steps, and a wrong goal entry drops it to -6.5.
 # Reproduce: python train.py experiment=level4 (add torch_threads=1 to match).
 defaults:
