@@ -166,6 +166,10 @@ class Learner:
             if self.stopped or self.control[STOP] or (parent is not None and not parent.is_alive()):
                 return False
             if self.conn.poll(POLL_S):
+                # the actor stores a step, then asks: if it stored ``step`` after the check above,
+                # the update due there comes first, and the request waits in the pipe until it is made
+                if self.control[ACTOR_STEP] >= step:
+                    break
                 self.serve(self.conn.recv())
         return not self.control[STOP]
 
