@@ -27,6 +27,7 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ladder_ablations import (  # noqa: E402
     ablation_table,
+    baseline_row,
     drq_long_table,
     drq_table,
     long_table,
@@ -175,9 +176,7 @@ def level3_recipe_table(out: Path, base: dict[str, Any]) -> list[str]:
             cells = [f"{at[s]['return_mean']:.1f} / {100 * at[s]['catch_rate']:.0f}%" if s in at else "" for s in steps]
             lines.append(f"| {what} | {r['seed']} | " + " | ".join(cells) +
                          f" | {r['return_mean']:.1f} / {100 * r['catch_rate']:.0f}% ({r['env_steps'] // 1000}k) |")
-    b = base.get("level3", {})
-    lines.append(f"| random / scripted expert | | {b.get('random', {}).get('return_mean', float('nan')):.1f} / "
-                 f"{b.get('expert', {}).get('return_mean', float('nan')):.1f} |" + " |" * len(steps))
+    lines.append(baseline_row(base, "level3", len(steps)))
     return lines
 
 

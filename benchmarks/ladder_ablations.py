@@ -118,6 +118,14 @@ def _score_row(label: str, r: dict[str, Any], marks: tuple[int, ...]) -> str:
             f"| {100 * r['catch_rate']:.0f}% |")
 
 
+def baseline_row(base: dict[str, Any], row: str, blanks: int) -> str:
+    """The last row of a level's table: random / scripted expert on the evaluation episodes, then
+    ``blanks`` empty cells."""
+    b = base.get(row, {})
+    return (f"| random / scripted expert | | {b.get('random', {}).get('return_mean', float('nan')):.1f} / "
+            f"{b.get('expert', {}).get('return_mean', float('nan')):.1f} |" + " |" * blanks)
+
+
 def _header(first: str, marks: tuple[int, ...]) -> list[str]:
     return [f"| {first} | seed | " + " | ".join(f"at {m // 1000}k" for m in marks) + " | best (step) | good caught, last |",
             "|---|---|" + "---|" * len(marks) + "---|---|"]
@@ -166,9 +174,7 @@ def drq_long_table(out: Path, base: dict[str, Any]) -> list[str]:
     for name, label in (("pix84_level2_b128shift", "100k (the preset's runs)"), ("pix84_level2_b128shift_long", "200k")):
         for r in finished(named[name], out):
             lines.append(_score_row(label, r, marks))
-    b = base.get("level2", {})
-    lines.append(f"| random / scripted expert | | {b.get('random', {}).get('return_mean', float('nan')):.1f} / "
-                 f"{b.get('expert', {}).get('return_mean', float('nan')):.1f} |" + " |" * (len(marks) + 1))
+    lines.append(baseline_row(base, "level2", len(marks) + 1))
     return lines
 
 
@@ -218,7 +224,5 @@ def drq_table(out: Path, base: dict[str, Any]) -> list[str]:
                         ("pix84_level2_b128shift", "DrQ: `agent.batch_size=128 agent.augment=random_shift`")):
         for r in finished(named[name], out):
             lines.append(f"{_score_row(label, r, marks)} {r['wall_seconds'] / 60:.1f} min |")
-    b = base.get("level2", {})
-    lines.append(f"| random / scripted expert | | {b.get('random', {}).get('return_mean', float('nan')):.1f} / "
-                 f"{b.get('expert', {}).get('return_mean', float('nan')):.1f} |" + " |" * (len(marks) + 2))
+    lines.append(baseline_row(base, "level2", len(marks) + 2))
     return lines
