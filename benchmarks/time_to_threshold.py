@@ -51,15 +51,23 @@ VARIANTS: dict[str, list[str]] = {
     # SB3 with the main job's settings where SB3 has them (conf/agent/dqn_pixels.yaml; it has no
     # Double DQN): agent=sb3_dqn alone starts from dqn.yaml's (lr 2.5e-4, 1-step, learning from 5k)
     "sb3_mainjob": ["agent=sb3_dqn", "agent.lr=5e-4", "agent.n_step=3", "agent.learning_starts=2000"],
+    # the same with SB3's one way to use the second core: two torch threads (after COMMON's 1)
+    "sb3_mainjob_t2": ["agent=sb3_dqn", "agent.lr=5e-4", "agent.n_step=3", "agent.learning_starts=2000", "torch_threads=2"],
     # both cores: acting and learning in two processes (orbcatch/dqn/actor_learner.py), one thread each
     "ours_split": ["agent.actor_learner=true"],
 }
 
 
+def run_overrides(task: str, variant: str, seed: int, extra: list[str], run_dir: Path) -> list[str]:
+    """The run's ``train.py`` overrides: the task's, COMMON, then the variant's (a variant may
+    change a COMMON key: the last value wins), then ``--set``'s."""
+    return [*TASKS[task]["overrides"], *COMMON, *VARIANTS[variant], *extra, f"seed={seed}", f"run_dir={run_dir}",
+            f"hydra.run.dir={run_dir}"]
+
+
 def run_one(out: Path, task: str, variant: str, seed: int, extra: list[str]) -> dict[str, Any]:
     run_dir = out / "runs" / f"{task}_{variant}_seed{seed}"
-    overrides = [*TASKS[task]["overrides"], *VARIANTS[variant], *COMMON, *extra, f"seed={seed}", f"run_dir={run_dir}",
-                 f"hydra.run.dir={run_dir}"]
+    overrides = run_overrides(task, variant, seed, extra, run_dir)
     before, start = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
     done = subprocess.run([sys.executable, "train.py", *overrides], cwd=ROOT, capture_output=True, text=True)
     process_wall, after = time.perf_counter() - start, resource.getrusage(resource.RUSAGE_CHILDREN)

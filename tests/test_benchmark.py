@@ -94,3 +94,19 @@ def test_the_loop_profile_times_every_part_of_the_current_loop(capsys):
     assert calls["SyncVectorEnv.step"] == 600 and calls["ReplayMemory.add"] == 600
     assert calls["FastDQNAgent.learn"] == calls["FastDQNAgent.update_many"] > 0  # the speed path ran
     assert calls["RunContext.tick"] == 600 and calls["DQNAgent.act"] > 0
+
+
+def test_every_time_to_threshold_variant_composes_and_a_variant_may_change_a_common_key(tmp_path):
+    from benchmarks import time_to_threshold as t2t
+    from orbcatch.config.compose import compose_config
+
+    threads = {}
+    for task in t2t.TASKS:
+        for variant in t2t.VARIANTS:
+            overrides = t2t.run_overrides(task, variant, 1, ["total_steps=123"], tmp_path / variant)
+            cfg = compose_config([o for o in overrides if not o.startswith("hydra.")])
+            assert (cfg.seed, cfg.total_steps, cfg.eval.video) == (1, 123, False)
+            threads[task, variant] = cfg.torch_threads
+    # COMMON pins one thread; the SB3 two-thread variant comes after it and wins
+    assert threads["level1", "sb3_mainjob_t2"] == 2 and threads["level1", "sb3_mainjob"] == 1
+    assert {n for (_, v), n in threads.items() if v != "sb3_mainjob_t2"} == {1}
