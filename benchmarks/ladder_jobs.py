@@ -24,6 +24,11 @@ COMMON = ["torch_threads=1", "progress=false", "eval.video=false", "agent.actor_
 # level 2's preset before it took DrQ's pairing (batches of 128, random shifts): every run below that
 # was measured with it pins it, so its overrides still compose to what ran (and shifts need frames)
 BEFORE_DRQ = ("agent.batch_size=32", "agent.augment=null")
+# level 4's preset before it took level 3's recipe (84x84, reward=sparse, epsilon over the first 40k
+# of 100k steps, DrQ's pairing): the runs measured with it pin it in the same way
+LEVEL4_BEFORE = ("preprocess=gray64_stack4", "reward=potential", "total_steps=150000",
+                 "agent.exploration_fraction=0.1", *BEFORE_DRQ)
+LEVEL4 = ("experiment=level4", *LEVEL4_BEFORE)
 STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4", *BEFORE_DRQ]
 ARENA2X = ["experiment=arena2x"]
 LEVEL5 = "kwargs.level={base: 5}"  # evaluate.py env_set: a curriculum checkpoint on level 5
@@ -47,7 +52,7 @@ class Job:
 
 
 def _level(n: int) -> list[str]:
-    return [] if n == 1 else [f"experiment=level{n}"]
+    return [] if n == 1 else list(LEVEL4) if n == 4 else [f"experiment=level{n}"]
 
 
 PIXEL_STEPS = {"level1": 50_000, "level2": None, "level3": None, "level4": None,
@@ -67,7 +72,7 @@ def jobs() -> list[Job]:
                                                       "agent.learning_starts=1000", "eval.every_steps=10000"),
                        seeds=(0, 1, 2)))
     out.append(Job("pix_level4_nocue", "cue", "level4",
-                   ("experiment=level4", "total_steps=80000", "env.kwargs.level.show_goal_cue=false"),
+                   (*LEVEL4, "total_steps=80000", "env.kwargs.level.show_goal_cue=false"),
                    note="trained without the cue band"))
     for name, change, note in (("sparse", "reward=sparse", "no shaping (reward)"),
                                ("explore", "agent.exploration_fraction=0.5", "epsilon over 50% (exploration)"),
@@ -79,9 +84,9 @@ def jobs() -> list[Job]:
                                 ("level4", 60_000, ("potential", "sparse"))):
         for reward in rewards:
             out.append(Job(f"rew_state_{row}_{reward}", "reward", row,
-                           (f"experiment={row}", *STATE, f"total_steps={steps}", "agent.learning_starts=1000",
+                           (*_level(int(row[-1])), *STATE, f"total_steps={steps}", "agent.learning_starts=1000",
                             "eval.every_steps=10000", f"reward={reward}"), note=f"state vector, {reward}"))
-    state4 = ("experiment=level4", *STATE, "total_steps=60000", "agent.learning_starts=1000",
+    state4 = (*LEVEL4, *STATE, "total_steps=60000", "agent.learning_starts=1000",
               "eval.every_steps=10000", "reward=sparse")
     out.append(Job("cuestate_level4_shown", "cuestate", "level4", state4, seeds=(0, 1, 2),
                    note="state vector with the goal entries"))
@@ -142,7 +147,7 @@ def jobs() -> list[Job]:
                        extra={"change": " ".join(change)}))
     # level 4 with the same recipe (epsilon over the first 40k of 150k steps), for the pixel cue test
     out.append(Job("pix84_level4", "pix84", "level4",
-                   ("experiment=level4", "preprocess=gray84_stack4", "reward=sparse", "total_steps=150000",
+                   (*LEVEL4, "preprocess=gray84_stack4", "reward=sparse", "total_steps=150000",
                     "agent.exploration_fraction=0.27"), seeds=(0, 1, 2),
                    note="level 4 at 84x84 with the level-2 preset's settings"))
     # the replay ratio from pixels: an update every env step (4x the preset's), the state vector's big change
