@@ -66,11 +66,13 @@ def jobs() -> list[Job]:
         base = ARENA2X if row == "arena2x" else _level(int(row[-1]))
         steps = PIXEL_STEPS[row]
         budget = [f"total_steps={steps}"] if steps else []
-        if row not in ("level2", "level3"):  # their pixel rows: the 84x84 presets' runs, below
+        if row not in ("level2", "level3", "level4"):  # their pixel rows: the 84x84 presets' runs, below
             out.append(Job(f"pix_{row}", "pixels", row, (*base, *budget), seeds=(0, 1, 2) if row == "level1" else (0,)))
         out.append(Job(f"state_{row}", "state", row, (*base, *STATE, "reward=potential", "total_steps=20000",
                                                       "agent.learning_starts=1000", "eval.every_steps=10000"),
                        seeds=(0, 1, 2)))
+    # level 4's 64x64 preset until it took level 3's recipe (its pixel row until then)
+    out.append(Job("pix_level4", "pix64", "level4", LEVEL4, note="pixels 64x64, the preset before 84x84"))
     out.append(Job("pix_level4_nocue", "cue", "level4",
                    (*LEVEL4, "total_steps=80000", "env.kwargs.level.show_goal_cue=false"),
                    note="trained without the cue band"))
@@ -169,8 +171,9 @@ def jobs() -> list[Job]:
     out.append(Job("pix84_level3_b128shift", "pixels", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))
-    # level 4 with DrQ's pairing for the pixel cue test (100k steps, epsilon over the first 40k)
-    out.append(Job("pix84_level4_b128shift", "pix84", "level4",
+    # level 4 with DrQ's pairing for the pixel cue test (100k steps, epsilon over the first 40k):
+    # 3 seeds above the 64x64 preset's run, the level-4 preset since, level 4's pixel row
+    out.append(Job("pix84_level4_b128shift", "pixels", "level4",
                    ("experiment=level4", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
                     "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift"),
                    seeds=(0, 1, 2), note="pixels 84x84, DrQ's pairing"))

@@ -20,7 +20,7 @@ from orbcatch.envs.render import ORB_COLOURS
 
 ROOT = Path(__file__).resolve().parents[1]
 PRESETS = {"level2": 2, "level3": 3, "level4": 4, "level5": 5, "arena2x": 2}
-STEPS = {"level2": 100_000, "level3": 100_000, "level4": 150_000, "level5": 50_000, "arena2x": 40_000}
+STEPS = {"level2": 100_000, "level3": 100_000, "level4": 100_000, "level5": 50_000, "arena2x": 40_000}
 TINY = ["total_steps=200", "agent.learning_starts=100", "agent.buffer_size=500", "eval.every_steps=0",
         "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0", "torch_threads=1", "progress=false"]
 
@@ -44,11 +44,11 @@ def test_preset_composes_to_its_level_and_measured_budget(name):
     assert cfg.preset.name == name and cfg.preset.env == cfg.hydra.runtime.choices.env
     header = (ROOT / "conf/experiment" / f"{name}.yaml").read_text().split("defaults:")[0]
     assert "Measured" in header and "min" in header  # what it reaches and in how long
-    recipe84 = name in ("level2", "level3")  # measured sparse and 84x84, 3 seeds each (docs/ladder.md)
+    recipe84 = name in ("level2", "level3", "level4")  # measured sparse and 84x84, 3 seeds each (docs/ladder.md)
     assert dict(cfg.reward.terms) == ({} if recipe84 else {"potential": 1.0})
     assert cfg.hydra.runtime.choices.preprocess == ("gray84_stack4" if recipe84 else "gray64_stack4")
     assert cfg.agent.exploration_fraction == (0.4 if recipe84 else 0.1)
-    drq = name in ("level2", "level3")  # DrQ's pairing, 3 seeds ahead of batches of 32 without shifts (docs/ladder.md)
+    drq = name in ("level2", "level3", "level4")  # DrQ's pairing, 3 seeds ahead of batches of 32 without shifts (docs/ladder.md)
     assert (cfg.agent.batch_size, cfg.agent.augment) == ((128, "random_shift") if drq else (32, None))
 
 
@@ -174,6 +174,31 @@ def test_every_ladder_benchmark_run_composes_and_passes_the_checks(tmp_path):
         names.update(job.run_dir(tmp_path, seed).name for seed in job.seeds)
     assert len(names) == sum(len(j.seeds) for j in jobs()) >= 40  # no two runs share a directory
     assert not any(tmp_path.iterdir())  # the checks wrote nothing
+
+
+def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
+    """The level-2/3/4 presets took DrQ's pairing (and level 4 the 84x84 recipe) after runs made with
+    the presets before: those jobs pin the old settings, so rerunning one repeats that run."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_jobs import jobs
+
+    from orbcatch.config.compose import compose_config
+
+    by = {j.name: j for j in jobs()}
+
+    def cfg(name):
+        return compose_config([*by[name].overrides, "seed=0"])
+
+    old4 = cfg("pix_level4")  # the 64x64 preset of 2026-12-15: 150k steps, potential shaping, batches of 32
+    assert (tuple(old4.preprocess.resize), dict(old4.reward.terms), old4.total_steps) == ((64, 64), {"potential": 1.0}, 150_000)
+    assert (old4.agent.exploration_fraction, old4.agent.batch_size, old4.agent.augment) == (0.1, 32, None)
+    assert cfg("pix_level4_nocue").env.kwargs.level.show_goal_cue is False
+    assert cfg("state_level4").agent.augment is None and cfg("cuestate_level4_shown").agent.augment is None
+    new4 = cfg("pix84_level4_b128shift")  # level 3's recipe: now the preset itself
+    preset = compose_config(["experiment=level4", "seed=0"])
+    assert OmegaConf.to_container(new4, resolve=True) == OmegaConf.to_container(preset, resolve=True)
+    old2 = cfg("pix84_level2_batch128")  # level 2 before DrQ, with only the batch changed
+    assert (old2.agent.batch_size, old2.agent.augment) == (128, None)
 
 
 def test_a_stopped_runs_history_read_from_tensorboard_is_its_eval_history(tmp_path, compose_cfg):
