@@ -97,6 +97,8 @@ def paired_cue_table(out: Path, job: str = "pix84_level4_b128shift", episodes: i
 
     Each mode starts every episode from the same seed, so the first orbs are the same; an agent that
     ignores the band scores alike in every mode, up to the noise the differences' test measures.
+    The twin trained without the band (``<job>_nocue``) plays its own condition, hidden, on the same
+    seeds; its differences are from the band-seeing run of the same training seed, shown.
     """
     from omegaconf import OmegaConf
     from scipy.stats import wilcoxon
@@ -106,6 +108,7 @@ def paired_cue_table(out: Path, job: str = "pix84_level4_b128shift", episodes: i
     named = {j.name: j for j in jobs()}
     lines = [f"| level-4 agent ({episodes} episodes) | cue at evaluation | game score (mean +- s.e.) | good caught "
              "| bad caught / ep. | minus shown, per seed (mean) | signed-rank p |", "|---|---|---|---|---|---|---|"]
+    shown_by_seed = {}
     for r in finished(named[job], out):
         shown = None
         for mode, value in CUE_MODES.items():
@@ -115,11 +118,16 @@ def paired_cue_table(out: Path, job: str = "pix84_level4_b128shift", episodes: i
                 continue
             scores = np.asarray(res["scores"], dtype=float)
             shown = scores if mode == "shown" else shown
-            diff = "" if shown is None or mode == "shown" else f"{np.mean(scores - shown):+.2f}"
-            p = "" if not diff or np.all(scores == shown) else _p(wilcoxon(scores, shown).pvalue)
-            lines.append(f"| {named[job].note}, seed {r['seed']} ({res['env_steps']:,} steps) | {mode} "
-                         f"| {_mean_se(scores)} "
-                         f"| {100 * res['catch_rate']:.0f}% | {bad_catches(res) / res['episodes']:.2f} | {diff} | {p} |")
+            shown_by_seed[r["seed"]] = shown
+            lines.append(_paired_row(f"{named[job].note}, seed {r['seed']}", mode, res, scores,
+                                     None if mode == "shown" else shown, wilcoxon))
+    twin = named.get(f"{job}_nocue")
+    for r in finished(twin, out) if twin else []:
+        res = evaluate(r["run_dir"], out / "cue_paired" / f"{twin.name}_s{r['seed']}_hidden",
+                       ["kwargs.level.show_goal_cue=false"], episodes, seed)
+        if res is not None:
+            lines.append(_paired_row(f"trained without the band, seed {r['seed']}", "hidden", res,
+                                     np.asarray(res["scores"], dtype=float), shown_by_seed.get(r["seed"]), wilcoxon))
     cache = out / "cue_paired" / f"baselines_{episodes}_{seed}.json"
     policies = load(cache)
     if policies is None:
@@ -135,6 +143,14 @@ def paired_cue_table(out: Path, job: str = "pix84_level4_b128shift", episodes: i
         lines.append(f"| {name} (the same seeds) | shown | {_mean_se(np.asarray(res['scores'], dtype=float))} "
                      f"| {100 * res['catch_rate']:.0f}% | {res['bad_catches'] / episodes:.2f} | | |")
     return lines
+
+
+def _paired_row(what: str, mode: str, res: dict, scores: np.ndarray, base: np.ndarray | None, wilcoxon) -> str:
+    """A row of the paired table: ``base`` (the band shown, the same seeds) gives the difference column."""
+    diff = "" if base is None else f"{np.mean(scores - base):+.2f}"
+    p = "" if not diff or np.all(scores == base) else _p(wilcoxon(scores, base).pvalue)
+    return (f"| {what} ({res['env_steps']:,} steps) | {mode} | {_mean_se(scores)} "
+            f"| {100 * res['catch_rate']:.0f}% | {bad_catches(res) / res['episodes']:.2f} | {diff} | {p} |")
 
 
 def _mean_se(scores: np.ndarray) -> str:

@@ -286,6 +286,26 @@ def test_the_paired_cue_table_tests_each_mode_against_the_band_shown(tmp_path):
     assert len(lines) == 9
 
 
+def test_the_paired_cue_table_sets_the_twin_trained_without_the_band_beside_its_seed(tmp_path):
+    """The nocue twin plays hidden on the same seeds; its differences are from the band-seeing run of
+    the same training seed, shown: here 1 higher on each of 3 seeds, p = 0.25 as above."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_cue import paired_cue_table
+
+    result = {"episodes": 3, "env_steps": 100_000, "catch_rate": 0.5, "catches": 10, "misses": 15}
+    for run, mode, s in (("pix84_level4_b128shift_s0", "shown", [-3, -2, -4]),
+                         ("pix84_level4_b128shift_nocue_s0", "hidden", [-2, -1, -3])):
+        (tmp_path / run).mkdir()
+        (tmp_path / run / "eval.json").write_text(json.dumps({"return_mean": -3.0}))
+        dest = tmp_path / "cue_paired" / f"{run[:-3]}_s0_{mode}"
+        dest.mkdir(parents=True)
+        (dest / "eval_last.json").write_text(json.dumps({**result, "scores": s}))
+    (tmp_path / "cue_paired" / "baselines_3_2000000.json").write_text(json.dumps({}))
+    lines = paired_cue_table(tmp_path, episodes=3)
+    assert lines[-1] == "| trained without the band, seed 0 (100,000 steps) | hidden | -2.00 +- 0.58 | 50% | 0.33 | +1.00 | 0.250 |"  # bad: (10 - 15 + 6) / 3
+    assert len(lines) == 4  # header, shown (the other modes were not evaluated here), the twin
+
+
 def evaluate_policy_scores(name, level, episodes, seed):
     from orbcatch.envs.expert import evaluate_policy
 
