@@ -101,7 +101,6 @@ def paired_cue_table(out: Path, job: str = "pix84_level4_b128shift", episodes: i
     seeds; its differences are from the band-seeing run of the same training seed, shown.
     """
     from omegaconf import OmegaConf
-    from scipy.stats import wilcoxon
 
     from orbcatch.envs.expert import evaluate_policy
 
@@ -120,14 +119,14 @@ def paired_cue_table(out: Path, job: str = "pix84_level4_b128shift", episodes: i
             shown = scores if mode == "shown" else shown
             shown_by_seed[r["seed"]] = shown
             lines.append(_paired_row(f"{named[job].note}, seed {r['seed']}", mode, res, scores,
-                                     None if mode == "shown" else shown, wilcoxon))
+                                     None if mode == "shown" else shown))
     twin = named.get(f"{job}_nocue")
     for r in finished(twin, out) if twin else []:
         res = evaluate(r["run_dir"], out / "cue_paired" / f"{twin.name}_s{r['seed']}_hidden",
                        ["kwargs.level.show_goal_cue=false"], episodes, seed)
         if res is not None:
             lines.append(_paired_row(f"trained without the band, seed {r['seed']}", "hidden", res,
-                                     np.asarray(res["scores"], dtype=float), shown_by_seed.get(r["seed"]), wilcoxon))
+                                     np.asarray(res["scores"], dtype=float), shown_by_seed.get(r["seed"])))
     cache = out / "cue_paired" / f"baselines_{episodes}_{seed}.json"
     policies = load(cache)
     if policies is None:
@@ -145,8 +144,10 @@ def paired_cue_table(out: Path, job: str = "pix84_level4_b128shift", episodes: i
     return lines
 
 
-def _paired_row(what: str, mode: str, res: dict, scores: np.ndarray, base: np.ndarray | None, wilcoxon) -> str:
+def _paired_row(what: str, mode: str, res: dict, scores: np.ndarray, base: np.ndarray | None) -> str:
     """A row of the paired table: ``base`` (the band shown, the same seeds) gives the difference column."""
+    from scipy.stats import wilcoxon
+
     diff = "" if base is None else f"{np.mean(scores - base):+.2f}"
     p = "" if not diff or np.all(scores == base) else _p(wilcoxon(scores, base).pvalue)
     return (f"| {what} ({res['env_steps']:,} steps) | {mode} | {_mean_se(scores)} "

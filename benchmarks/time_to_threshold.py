@@ -41,6 +41,7 @@ TASKS: dict[str, dict[str, Any]] = {
     # the main job (python train.py: Double DQN, 3-step returns, small_cnn, 64x64x4), 10 episodes every 10k
     "level1": {"overrides": [], "key": "catch_rate"},
 }
+SB3_MAINJOB = ["agent=sb3_dqn", "agent.lr=5e-4", "agent.n_step=3", "agent.learning_starts=2000"]
 VARIANTS: dict[str, list[str]] = {
     "ours": ["agent.actor_learner=false"],  # one process (the main job's agent would split on >= 2 cores)
     "sb3": ["agent=sb3_dqn"],  # SB3's DQN on the same env pipeline, keys and evaluation (the adapter)
@@ -50,9 +51,9 @@ VARIANTS: dict[str, list[str]] = {
     "ours_envs4": ["num_envs=4", "agent.actor_learner=false"],
     # SB3 with the main job's settings where SB3 has them (conf/agent/dqn_pixels.yaml; it has no
     # Double DQN): agent=sb3_dqn alone starts from dqn.yaml's (lr 2.5e-4, 1-step, learning from 5k)
-    "sb3_mainjob": ["agent=sb3_dqn", "agent.lr=5e-4", "agent.n_step=3", "agent.learning_starts=2000"],
+    "sb3_mainjob": SB3_MAINJOB,
     # the same with SB3's one way to use the second core: two torch threads (after COMMON's 1)
-    "sb3_mainjob_t2": ["agent=sb3_dqn", "agent.lr=5e-4", "agent.n_step=3", "agent.learning_starts=2000", "torch_threads=2"],
+    "sb3_mainjob_t2": [*SB3_MAINJOB, "torch_threads=2"],
     # both cores: acting and learning in two processes (orbcatch/dqn/actor_learner.py), one thread each
     "ours_split": ["agent.actor_learner=true"],
 }
