@@ -1,6 +1,6 @@
 """The goal ladder, learned: DQN on levels 1-5 and a 2x arena, beside random and a scripted expert.
 
-    python benchmarks/ladder.py run [--group pixels state cue curriculum reward] [--out outputs/ladder]
+    python benchmarks/ladder.py run [--group pixels state cue curriculum reward] [--out outputs/ladder] [--no-collect]
     python benchmarks/ladder.py collect [--out outputs/ladder]
 
 ``run`` trains every job of ``benchmarks/ladder_jobs.py`` one at a time (one core each,
@@ -214,11 +214,15 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--root", type=Path, default=ROOT,
                    help="the project checkout whose train.py and evaluate.py to run (checkpoints name its modules)")
     p.add_argument("--only", nargs="*", help="run names (e.g. pix_level2_s0), trained in this order")
+    p.add_argument("--no-collect", action="store_true",
+                   help="run: stop after training (collect's evaluations take minutes; run collect once at the end)")
     args = p.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     PROJECT["root"] = args.root.resolve()
     if args.command == "run":
         run(args.group, args.out.resolve(), args.only)
+        if args.no_collect:
+            return
     print(collect(args.out.resolve(), args.images))
 
 

@@ -67,7 +67,8 @@ def jobs() -> list[Job]:
         steps = PIXEL_STEPS[row]
         budget = [f"total_steps={steps}"] if steps else []
         if row not in ("level2", "level3", "level4"):  # their pixel rows: the 84x84 presets' runs, below
-            out.append(Job(f"pix_{row}", "pixels", row, (*base, *budget), seeds=(0, 1, 2) if row == "level1" else (0,)))
+            group = "pix50k" if row == "level1" else "pixels"  # level 1's row: the main job's 100k, below
+            out.append(Job(f"pix_{row}", group, row, (*base, *budget), seeds=(0, 1, 2) if row == "level1" else (0,)))
         out.append(Job(f"state_{row}", "state", row, (*base, *STATE, "reward=potential", "total_steps=20000",
                                                       "agent.learning_starts=1000", "eval.every_steps=10000"),
                        seeds=(0, 1, 2)))
@@ -182,6 +183,16 @@ def jobs() -> list[Job]:
                     "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift",
                     "env.kwargs.level.show_goal_cue=false"),
                    seeds=(0, 1, 2), note="level 4 with DrQ's pairing, trained without the cue band"))
+    # level 1 at the main job's own budget (python train.py: 100k steps), its pixel row; pix_level1
+    # above is the same recipe stopped at 50k
+    out.append(Job("pix_level1_main", "pixels", "level1", (), seeds=(0, 1, 2), note="the main job, 100k steps"))
+    # levels 5 and the 2x arena with level 3's recipe (84x84, reward=sparse, 100k steps, epsilon over
+    # the first 40k, DrQ's pairing), against their 64x64 presets' runs (pix_level5, pix_arena2x)
+    for row, base in (("level5", ["experiment=level5"]), ("arena2x", ARENA2X)):
+        out.append(Job(f"pix84_{row}_b128shift", "drq_wide", row,
+                       (*base, "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
+                        "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift"),
+                       seeds=(0, 1, 2), note="pixels 84x84, DrQ's pairing"))
     # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
     # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
     for row in ("level3", "level4", "level5", "arena2x"):
