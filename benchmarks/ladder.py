@@ -162,22 +162,29 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> None:
     fig.savefig(path, dpi=80)
 
 
-def level3_recipe_table(out: Path, base: dict[str, Any]) -> list[str]:
-    """Level 3 from pixels: its 64x64 preset run against level 2's 84x84 recipe (group pix84) and
-    against that recipe with DrQ's pairing, the periodic evaluations' game score / good caught."""
+def recipe_table(out: Path, base: dict[str, Any], row: str, variants: tuple[tuple[str, str], ...]) -> list[str]:
+    """One level from pixels, a recipe per line (``variants``: (job name, what it is)): the periodic
+    evaluations' game score / good caught at 20k ... 100k steps and the final one."""
     named, steps = {j.name: j for j in jobs()}, (20_000, 40_000, 60_000, 80_000, 100_000)
-    lines = ["| level 3, pixels | seed | " + " | ".join(f"at {s // 1000}k" for s in steps) + " | final (step) |",
+    lines = [f"| {row}, pixels | seed | " + " | ".join(f"at {s // 1000}k" for s in steps) + " | final (step) |",
              "|---|---|" + "---|" * len(steps) + "---|"]
-    for name, what in (("pix_level3", "64x64, `reward=potential`, epsilon over 8k (the preset before)"),
-                       ("pix84_level3", "84x84, `reward=sparse`, epsilon over 40k, batches of 32 (the preset before DrQ)"),
-                       ("pix84_level3_b128shift", "DrQ's pairing: `agent.batch_size=128 agent.augment=random_shift` (the preset now)")):
+    for name, what in variants:
         for r in finished(named[name], out):
             at = {h["step"]: h for h in r["history"]}
             cells = [f"{at[s]['return_mean']:.1f} / {100 * at[s]['catch_rate']:.0f}%" if s in at else "" for s in steps]
             lines.append(f"| {what} | {r['seed']} | " + " | ".join(cells) +
                          f" | {r['return_mean']:.1f} / {100 * r['catch_rate']:.0f}% ({r['env_steps'] // 1000}k) |")
-    lines.append(baseline_row(base, "level3", len(steps)))
+    lines.append(baseline_row(base, row, len(steps)))
     return lines
+
+
+LEVEL3_RECIPES = (
+    ("pix_level3", "64x64, `reward=potential`, epsilon over 8k (the preset before)"),
+    ("pix84_level3", "84x84, `reward=sparse`, epsilon over 40k, batches of 32 (the preset before DrQ)"),
+    ("pix84_level3_b128shift", "DrQ's pairing: `agent.batch_size=128 agent.augment=random_shift` (the preset now)"))
+DRQ = "84x84, `reward=sparse`, 100k steps, epsilon over 40k, DrQ's pairing (level 3's recipe)"
+WIDE_RECIPES = {row: ((f"pix_{row}", "64x64, `reward=potential` (the preset)"), (f"pix84_{row}_b128shift", DRQ))
+                for row in ("level5", "arena2x")}
 
 
 def collect(out: Path, images: Path) -> str:
@@ -196,7 +203,10 @@ def collect(out: Path, images: Path) -> str:
             "## More replay per env step from pixels (level 2)", *pixel_replay_table(out, base), "",
             "## DrQ's pairing to 100k steps (level 2, pixels)", *drq_table(out, base), "",
             "## DrQ's level-2 preset to 200k steps", *drq_long_table(out, base), "",
-            "## Level 3 with level 2's 84x84 recipe", *level3_recipe_table(out, base), "",
+            "## Level 3 with level 2's 84x84 recipe", *recipe_table(out, base, "level3", LEVEL3_RECIPES), "",
+            "## Levels 5 and the 2x arena with level 3's recipe",
+            *recipe_table(out, base, "level5", WIDE_RECIPES["level5"]), "",
+            *recipe_table(out, base, "arena2x", WIDE_RECIPES["arena2x"]), "",
             "## Reward: potential shaping vs the sparse game score", *reward_table(out, base), "",
             "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out), "",
             "## The cue band in small frames", *band_contrast()]

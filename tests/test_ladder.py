@@ -330,3 +330,26 @@ def test_the_drq_long_table_sets_the_200k_run_beside_the_100k_runs(tmp_path):
     assert lines[2] == "| 100k (the preset's runs) | 1 | 4.0 | 9.0 |  |  |  |  |  | 9.0 (100k) | 68% |"
     assert lines[3] == "| 200k | 1 | 4.0 | 9.0 | 11.0 | 13.0 | 15.0 | 17.0 | 19.0 | 19.0 (200k) | 75% |"
     assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
+
+
+def test_the_recipe_table_puts_a_levels_recipes_side_by_side_at_the_same_steps(tmp_path):
+    """benchmarks/ladder.recipe_table (levels 3, 5 and the arena): one line per finished run of each
+    recipe, game score / good caught at 20k ... 100k steps (blank where a run stopped earlier)."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder import WIDE_RECIPES, recipe_table
+
+    def write(name, seed, scores, rates):
+        history = [{"step": 10_000 * (i + 1), "return_mean": s, "catch_rate": c}
+                   for i, (s, c) in enumerate(zip(scores, rates, strict=True))]
+        (tmp_path / f"{name}_s{seed}").mkdir()
+        (tmp_path / f"{name}_s{seed}" / "eval.json").write_text(json.dumps(
+            {"history": history, "catch_rate": rates[-1], "return_mean": scores[-1], "env_steps": 10_000 * len(scores)}))
+
+    write("pix_level5", 0, [-5.0, -4.6, -4.8, -5.1, -5.1], [0.15, 0.2, 0.18, 0.17, 0.171])
+    write("pix84_level5_b128shift", 2, [-4, -3.5, -3, -2.5, -2, -1.5, -1, -0.5, 0, 0.25], [0.3] * 9 + [0.456])
+    lines = recipe_table(tmp_path, {"level5": {"random": {"return_mean": -4.7}, "expert": {"return_mean": 5.8}}},
+                         "level5", WIDE_RECIPES["level5"])
+    assert lines[0] == "| level5, pixels | seed | at 20k | at 40k | at 60k | at 80k | at 100k | final (step) |"
+    assert lines[2] == "| 64x64, `reward=potential` (the preset) | 0 | -4.6 / 20% | -5.1 / 17% |  |  |  | -5.1 / 17% (50k) |"
+    assert lines[3].endswith("| 2 | -3.5 / 30% | -2.5 / 30% | -1.5 / 30% | -0.5 / 30% | 0.2 / 46% | 0.2 / 46% (100k) |")
+    assert lines[4].startswith("| random / scripted expert | | -4.7 / 5.8 |") and len(lines) == 5
