@@ -185,6 +185,7 @@ LEVEL3_RECIPES = (
 DRQ = "84x84, `reward=sparse`, 100k steps, epsilon over 40k, DrQ's pairing (level 3's recipe)"
 WIDE_RECIPES = {row: ((f"pix_{row}", "64x64, `reward=potential` (the preset)"), (f"pix84_{row}_b128shift", DRQ))
                 for row in ("level5", "arena2x")}
+WIDE_RECIPES["arena2x"] += (("pix84x168_arena2x_b128shift", "the same in 84x168 frames (square pixels)"),)
 
 
 def collect(out: Path, images: Path) -> str:

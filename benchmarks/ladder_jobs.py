@@ -193,6 +193,12 @@ def jobs() -> list[Job]:
                        (*base, "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
                         "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift"),
                        seeds=(0, 1, 2), note="pixels 84x84, DrQ's pairing"))
+    # the arena is 800 units wide: in an 84x84 frame an orb (24 units) is 2.5 pixels wide and 5 high;
+    # 84x168 frames keep the pixels square, the orbs as wide as on level 2 (the resolution that helped there)
+    wide = ("env.kwargs.obs_size=[84,168]", "preprocess.resize=[84,168]")
+    out.append(Job("pix84x168_arena2x_b128shift", "drq_wide", "arena2x",
+                   (*named(out, "pix84_arena2x_b128shift").overrides, *wide), seeds=(0, 1, 2),
+                   note="pixels 84x168 (square pixels), DrQ's pairing"))
     # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
     # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
     for row in ("level3", "level4", "level5", "arena2x"):
@@ -205,6 +211,10 @@ def jobs() -> list[Job]:
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),
                    note="level 5 only"))
     return out
+
+
+def named(out: list[Job], name: str) -> Job:
+    return next(job for job in out if job.name == name)
 
 
 def load(path: Path) -> dict[str, Any] | None:
