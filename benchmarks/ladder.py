@@ -12,6 +12,12 @@ test (level 4 with the band hidden, wrong or frozen, also paired over 50 episode
 ``benchmarks/ladder_cue.py``) and for the curriculum runs on level 5,
 and writes ``ladder_tables.md`` and the learning-curve picture ``docs/images/ladder_curves.png``.
 Cells are the median and [min, max] over the seeds that finished (``n`` says how many).
+
+``collect`` also keeps a record (``--record``, docs/data/ladder_record.json, in git): each
+finished run's ``eval.json`` and each checkpoint evaluation it read.  A run directory that is gone
+is read from the record; one that is there replaces its entry.  So the tables and the curves do not
+shrink when ``outputs/`` is lost, and a reproduction (``run`` trains what ``--out`` lacks) writes
+its own figures over the record's; ``--record ''`` reads the run directories only.
 """
 
 from __future__ import annotations
@@ -49,6 +55,8 @@ from ladder_jobs import (  # noqa: E402
     finished,
     jobs,
     load,
+    save_record,
+    use_record,
 )
 
 
@@ -225,6 +233,8 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--root", type=Path, default=ROOT,
                    help="the project checkout whose train.py and evaluate.py to run (checkpoints name its modules)")
     p.add_argument("--only", nargs="*", help="run names (e.g. pix_level2_s0), trained in this order")
+    p.add_argument("--record", type=Path, default=ROOT / "docs" / "data" / "ladder_record.json",
+                   help="collect: read and extend this record of finished runs and evaluations ('' for none)")
     p.add_argument("--no-collect", action="store_true",
                    help="run: stop after training (collect's evaluations take minutes; run collect once at the end)")
     args = p.parse_args(argv)
@@ -234,7 +244,9 @@ def main(argv: list[str] | None = None) -> None:
         run(args.group, args.out.resolve(), args.only)
         if args.no_collect:
             return
+    use_record(args.record if str(args.record) else None)
     print(collect(args.out.resolve(), args.images))
+    save_record()
 
 
 if __name__ == "__main__":

@@ -221,12 +221,44 @@ def load(path: Path) -> dict[str, Any] | None:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
+# The record (ladder.py --record, docs/data/ladder_record.json): every finished run's eval.json and
+# every checkpoint evaluation that collect has read, so that the tables and curves can be rebuilt
+# after the run directories are gone (outputs/ is not kept). None: read the run directories only.
+RECORD: dict[str, Any] = {"path": None, "runs": {}, "evals": {}}
+
+
+def use_record(path: Path | None) -> None:
+    """Read the record at ``path`` (a missing file starts an empty one); None turns it off."""
+    saved = load(path) if path is not None else None
+    RECORD.update(path=path, runs=(saved or {}).get("runs", {}), evals=(saved or {}).get("evals", {}))
+
+
+def save_record() -> None:
+    if RECORD["path"] is not None:
+        Path(RECORD["path"]).parent.mkdir(parents=True, exist_ok=True)
+        body = {key: dict(sorted(RECORD[key].items())) for key in ("runs", "evals")}
+        Path(RECORD["path"]).write_text(json.dumps(body, indent=0, sort_keys=True) + "\n")
+
+
+def _recall(kind: str, key: str, result: dict[str, Any] | None) -> dict[str, Any] | None:
+    """``result`` read from disk is written to the record; a missing one is read from it."""
+    if RECORD["path"] is None:
+        return result
+    if result is not None:
+        RECORD[kind][key] = result
+        return result
+    return RECORD[kind].get(key)
+
+
 def finished(job: Job, out: Path) -> list[dict[str, Any]]:
+    """The finished runs of ``job``: each seed's eval.json (or the record's copy of it), with its seed
+    and run directory (which may no longer exist)."""
     runs = []
     for seed in job.seeds:
-        result = load(job.run_dir(out, seed) / "eval.json")
+        run_dir = job.run_dir(out, seed)
+        result = _recall("runs", run_dir.name, load(run_dir / "eval.json"))
         if result is not None:
-            runs.append({**result, "seed": seed, "run_dir": str(job.run_dir(out, seed))})
+            runs.append({**result, "seed": seed, "run_dir": str(run_dir)})
     return runs
 
 
@@ -246,13 +278,15 @@ def bad_catches(result: dict[str, Any]) -> int:
 
 def evaluate(run_dir: str, dest: Path, env_set: list[str], episodes: int = 10,
              seed: int = 1_000_000) -> dict[str, Any] | None:
-    """``evaluate.py`` on a run's last checkpoint (cached in ``dest``)."""
+    """``evaluate.py`` on a run's last checkpoint (cached in ``dest``, and in the record, which answers
+    only when the checkpoint is gone)."""
+    key = f"{dest.parent.name}/{dest.name}"
     if load(dest / "eval_last.json") is None and Path(run_dir, "checkpoints", "last.pt").is_file():
         sets = "[" + ",".join(f"'{s}'" for s in env_set) + "]"
         subprocess.run([sys.executable, "evaluate.py", f"checkpoint={run_dir}", "which=last", f"episodes={episodes}",
                         f"seed={seed}", "video=false", f"out={dest}", f"env_set={sets}"],
                        cwd=PROJECT["root"], check=False, capture_output=True)
-    return load(dest / "eval_last.json")
+    return _recall("evals", key, load(dest / "eval_last.json"))
 
 
 def cell(values: list[float], fmt: str = "{:.1f}") -> str:

@@ -353,3 +353,41 @@ def test_the_recipe_table_puts_a_levels_recipes_side_by_side_at_the_same_steps(t
     assert lines[2] == "| 64x64, `reward=potential` (the preset) | 0 | -4.6 / 20% | -5.1 / 17% |  |  |  | -5.1 / 17% (50k) |"
     assert lines[3].endswith("| 2 | -3.5 / 30% | -2.5 / 30% | -1.5 / 30% | -0.5 / 30% | 0.2 / 46% | 0.2 / 46% (100k) |")
     assert lines[4].startswith("| random / scripted expert | | -4.7 / 5.8 |") and len(lines) == 5
+
+
+def test_the_record_keeps_a_finished_run_and_its_evaluations_after_the_run_directory_is_gone(tmp_path):
+    """benchmarks/ladder_jobs: with a record, finished() and evaluate() write what they read to it and
+    answer from it once the run directory is deleted; a run directory that is there wins."""
+    import shutil
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import ladder_jobs as lj
+
+    job = {j.name: j for j in lj.jobs()}["pix_level1_main"]
+    out, record = tmp_path / "ladder", tmp_path / "docs" / "ladder_record.json"
+    run = job.run_dir(out, 1)
+    (run / "checkpoints").mkdir(parents=True)
+    (run / "eval.json").write_text(json.dumps({"return_mean": 22.5, "history": [{"step": 50_000, "return_mean": 20.0}]}))
+    dest = out / "cue_evals" / "pix_level1_main_s1_shown"
+    dest.mkdir(parents=True)
+    (dest / "eval_last.json").write_text(json.dumps({"return_mean": 21.0}))
+    try:
+        lj.use_record(record)
+        assert [r["return_mean"] for r in lj.finished(job, out)] == [22.5]
+        assert lj.evaluate(str(run), dest, [])["return_mean"] == 21.0
+        lj.save_record()
+        shutil.rmtree(out)
+        lj.use_record(record)  # a new collect: only the record is left
+        runs = lj.finished(job, out)
+        assert [(r["seed"], r["return_mean"], r["history"][0]["return_mean"]) for r in runs] == [(1, 22.5, 20.0)]
+        assert lj.evaluate(str(run), dest, [])["return_mean"] == 21.0  # no checkpoint: not rerun, recalled
+        run.mkdir(parents=True)
+        (run / "eval.json").write_text(json.dumps({"return_mean": 9.0, "history": []}))  # a reproduction
+        assert [r["return_mean"] for r in lj.finished(job, out)] == [9.0]
+        lj.save_record()
+        assert json.loads(record.read_text())["runs"]["pix_level1_main_s1"]["return_mean"] == 9.0
+        lj.use_record(None)
+        shutil.rmtree(out)
+        assert lj.finished(job, out) == [] and lj.evaluate(str(run), dest, []) is None
+    finally:
+        lj.use_record(None)
