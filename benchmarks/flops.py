@@ -44,6 +44,10 @@ from orbcatch.experiment.process import configure_process  # noqa: E402
 NETS: dict[str, tuple[list[str], int]] = {
     "small_cnn_64": ([], 3000),  # the main job: gray 64x64 x 4, Double DQN, batch 32
     "small_cnn_84": (["preprocess=gray84_stack4"], 3000),
+    # the main job with bigger batches: the cost per sample (a learner-bound split could update
+    # half as often on twice the batch, the same samples per env step)
+    "small_cnn_64_b64": (["agent.batch_size=64"], 3000),
+    "small_cnn_64_b128": (["agent.batch_size=128"], 3000),
     "nature_cnn_64": (["model=nature_cnn"], 3000),
     "nature_cnn_84": (["model=nature_cnn", "preprocess=gray84_stack4"], 3000),
     "mlp_cartpole_256": (["experiment=cartpole_dqn"], 5000),  # the zoo's [256, 256], a burst of 128
@@ -219,13 +223,13 @@ def main() -> None:
         r = measure(name, args.repeats, peak)
         report(r, peak)
         rows.append(r)
-    print("\n| network | input | MFLOP per update | mm peak limit ms | network alone ms | real update ms | "
+    print("\n| network | input | batch | MFLOP per update | mm peak limit ms | network alone ms | real update ms | "
           "update / limit (fraction of the peak) | update / network alone | sampling ms | not conv/matmul ms |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        net, _, size = r["name"].rpartition("_")
+        net, _, size = r["name"].split("_b")[0].rpartition("_")
         inp = f"{size}x{size}x4" if "cnn" in net else "4 floats"
-        print(f"| {net if 'cnn' in net else r['name']} | {inp} | {r['analytic'] / 1e6:.2f} ({r['counted'] / 1e6:.2f} counted) | "
+        print(f"| {net if 'cnn' in net else r['name']} | {inp} | {r['batch']} | {r['analytic'] / 1e6:.2f} ({r['counted'] / 1e6:.2f} counted) | "
               f"{r['t_limit'] * 1e3:.3f} | {r['t_net'] * 1e3:.3f} | {r['t_learn'] * 1e3:.3f} | "
               f"{r['t_learn'] / r['t_limit']:.1f}x ({r['t_limit'] / r['t_learn']:.0%}) | {r['t_learn'] / r['t_net']:.2f}x | {r['t_sample'] * 1e3:.3f} | "
               f"{(r['t_learn'] - r['t_net']) * 1e3:.3f} |")
