@@ -30,6 +30,9 @@ JOBS = {
     "quick": ["experiment=quick"],  # the README's smoke run: 2,000 pixel steps
     # the main job (python train.py), 10k env steps: 8k of learning after learning_starts 2k, one final evaluation
     "main_10k": ["total_steps=10000", "eval.every_steps=0", "eval.episodes=2"],
+    # the same with 2 and 4 envs stepped in lockstep (SyncVectorEnv) and acted on in one batch
+    "main_10k_envs2": ["total_steps=10000", "eval.every_steps=0", "eval.episodes=2", "num_envs=2"],
+    "main_10k_envs4": ["total_steps=10000", "eval.every_steps=0", "eval.episodes=2", "num_envs=4"],
 }
 
 
