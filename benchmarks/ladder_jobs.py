@@ -29,6 +29,10 @@ BEFORE_DRQ = ("agent.batch_size=32", "agent.augment=null")
 LEVEL4_BEFORE = ("preprocess=gray64_stack4", "reward=potential", "total_steps=150000",
                  "agent.exploration_fraction=0.1", *BEFORE_DRQ)
 LEVEL4 = ("experiment=level4", *LEVEL4_BEFORE)
+# the presets of levels 2 and 3 set epsilon over the first 40% of the steps from 2026-12-16 (level 2
+# 84x84 frames too); the runs made before keep the default, epsilon over the first 10%
+EPS_BEFORE = ("agent.exploration_fraction=0.1",)
+LEVEL2_64 = ("preprocess=gray64_stack4", *EPS_BEFORE, *BEFORE_DRQ)  # level 2's preset until 84x84 frames
 STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4", *BEFORE_DRQ]
 ARENA2X = ["experiment=arena2x"]
 LEVEL5 = "kwargs.level={base: 5}"  # evaluate.py env_set: a curriculum checkpoint on level 5
@@ -69,7 +73,7 @@ def jobs() -> list[Job]:
         if row not in ("level2", "level3", "level4"):  # their pixel rows: the 84x84 presets' runs, below
             group = "pix50k" if row == "level1" else "pixels"  # level 1's row: the main job's 100k, below
             out.append(Job(f"pix_{row}", group, row, (*base, *budget), seeds=(0, 1, 2) if row == "level1" else (0,)))
-        out.append(Job(f"state_{row}", "state", row, (*base, *STATE, "reward=potential", "total_steps=20000",
+        out.append(Job(f"state_{row}", "state", row, (*base, *STATE, *EPS_BEFORE, "reward=potential", "total_steps=20000",
                                                       "agent.learning_starts=1000", "eval.every_steps=10000"),
                        seeds=(0, 1, 2)))
     # level 4's 64x64 preset until it took level 3's recipe (its pixel row until then)
@@ -81,13 +85,13 @@ def jobs() -> list[Job]:
                                ("explore", "agent.exploration_fraction=0.5", "epsilon over 50% (exploration)"),
                                ("one_orb", "env.kwargs.level.max_orbs=1", "one orb at a time (the task)")):
         out.append(Job(f"abl_level2_{name}", "ablation", "level2",
-                       ("experiment=level2", *BEFORE_DRQ, "reward=potential", "total_steps=40000", change),
+                       ("experiment=level2", *LEVEL2_64, "reward=potential", "total_steps=40000", change),
                        note=note))
     for row, steps, rewards in (("level2", 150_000, ("potential", "sparse", "potential_reachable")),
                                 ("level4", 60_000, ("potential", "sparse"))):
         for reward in rewards:
             out.append(Job(f"rew_state_{row}_{reward}", "reward", row,
-                           (*_level(int(row[-1])), *STATE, f"total_steps={steps}", "agent.learning_starts=1000",
+                           (*_level(int(row[-1])), *STATE, *EPS_BEFORE, f"total_steps={steps}", "agent.learning_starts=1000",
                             "eval.every_steps=10000", f"reward={reward}"), note=f"state vector, {reward}"))
     state4 = (*LEVEL4, *STATE, "total_steps=60000", "agent.learning_starts=1000",
               "eval.every_steps=10000", "reward=sparse")
@@ -96,7 +100,7 @@ def jobs() -> list[Job]:
     out.append(Job("cuestate_level4_hidden", "cuestate", "level4", (*state4, "env.kwargs.level.show_goal_cue=false"),
                    seeds=(0, 1, 2), note="state vector without them (index 2 = 0, flags = colours)"))
     out.append(Job("rew_pix_level2_potential", "reward", "level2",  # the level-2 preset until reward=sparse
-                   ("experiment=level2", *BEFORE_DRQ, "reward=potential", "total_steps=80000"), note="pixels, potential, 80k"))
+                   ("experiment=level2", *LEVEL2_64, "reward=potential", "total_steps=80000"), note="pixels, potential, 80k"))
     # why pixels lag the state vector on level 2: one change each against the 64x64 preset run's
     # first 100k steps (exploration_fraction=0.4: epsilon falls over the same 40k steps).  The
     # 64x64 preset as it was: 400k steps, epsilon over the first 10% (its pixel row until 84x84)

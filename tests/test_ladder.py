@@ -199,6 +199,14 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert OmegaConf.to_container(new4, resolve=True) == OmegaConf.to_container(preset, resolve=True)
     old2 = cfg("pix84_level2_batch128")  # level 2 before DrQ, with only the batch changed
     assert (old2.agent.batch_size, old2.agent.augment) == (128, None)
+    # 2026-12-16, before levels 2 and 3 took 84x84 frames and epsilon over 40%: 64x64, epsilon over 10%
+    for name in ("abl_level2_one_orb", "rew_pix_level2_potential"):
+        c = cfg(name)
+        assert (tuple(c.preprocess.resize), c.agent.exploration_fraction, c.agent.batch_size) == ((64, 64), 0.1, 32)
+    assert cfg("abl_level2_explore").agent.exploration_fraction == 0.5
+    for name in ("state_level2", "state_level3", "rew_state_level2_sparse"):
+        assert cfg(name).agent.exploration_fraction == 0.1
+    assert cfg("state2_level3").agent.exploration_fraction == 0.4  # run on 2026-12-21, with the preset's 40%
 
 
 def test_a_stopped_runs_history_read_from_tensorboard_is_its_eval_history(tmp_path, compose_cfg):
