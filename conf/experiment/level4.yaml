@@ -10,7 +10,9 @@
 # (random shifts with batches of 128).  The preset before it (64x64, reward=potential, 150k steps,
 # batches of 32, seed 0, 24 min): -4.3 / 29% caught, and it ignored the band (wrong band: -4.2);
 # every DrQ seed ended above it.  From the state vector (seed 0): -0.4 / 50% in 20k steps, and a
-# wrong goal entry drops it to -6.5 (add agent.augment=null agent.batch_size=32 there).
+# wrong goal entry drops it to -6.5 (env.kwargs.obs_type=state model=mlp preprocess=none
+# preprocess.frame_skip=4 agent.augment=null agent.batch_size=32 agent.exploration_fraction=0.1
+# reward=potential total_steps=20000 agent.learning_starts=1000).
 # Reproduce: python train.py experiment=level4 (add torch_threads=1 agent.actor_learner=false to match).
 defaults:
   - override /env: level4
