@@ -6,6 +6,8 @@
 # learned: above random, under 0.1 of the way to the expert.  But it reads the goal from the
 # pixels: on 50 paired episodes a band that always shows the wrong colour costs seeds 0 and 2
 # 1.6 and 1.2 points an episode (Wilcoxon p < 0.001), seed 1 0.5 (p = 0.13).
+# The same preset trained without the band (show_goal_cue=false, 3 seeds) scores -4.06 to -4.18 on
+# those episodes, below every band-seeing seed (-3.26 to -3.84).
 # Level 3's recipe: 84x84 frames, reward=sparse, epsilon over the first 40k steps, DrQ's pairing
 # (random shifts with batches of 128).  The preset before it (64x64, reward=potential, 150k steps,
 # batches of 32, seed 0, 24 min): -4.3 / 29% caught, and it ignored the band (wrong band: -4.2);
