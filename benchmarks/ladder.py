@@ -151,11 +151,13 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> None:
                 h = r["history"]
                 ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], style, ms=3, color=colour,
                         label=f"DQN from {group}" if r["seed"] == 0 else None)
-        for job in (j for j in jobs() if j.group == "reward" and j.row == row and j.name.startswith("rew_pix")):
+        extra = [j for j in jobs() if j.row == row and (j.group == "drq_wide" or
+                                                         (j.group == "reward" and j.name.startswith("rew_pix")))]
+        for job, colour in zip(extra, ("C2", "C3", "C4", "C5"), strict=False):
             for r in finished(job, out):
                 h = r["history"]
-                ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], "-", color="C2",
-                        label=f"DQN from {job.note}")
+                ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], "-", color=colour,
+                        label=f"DQN from {job.note}" if r["seed"] == min(job.seeds) else None)
         for name, colour in (("expert", "green"), ("random", "red")):
             if row in base:
                 ax.axhline(base[row][name]["return_mean"], color=colour, ls=":", label=name)
