@@ -33,6 +33,10 @@ JOBS = {
     # the same with 2 and 4 envs stepped in lockstep (SyncVectorEnv) and acted on in one batch
     "main_10k_envs2": ["total_steps=10000", "eval.every_steps=0", "eval.episodes=2", "num_envs=2"],
     "main_10k_envs4": ["total_steps=10000", "eval.every_steps=0", "eval.episodes=2", "num_envs=4"],
+    # the slice is under auto's minimum length: the split (two processes), turned on by hand
+    "main_10k_split": ["total_steps=10000", "eval.every_steps=0", "eval.episodes=2", "agent.actor_learner=true"],
+    "main_10k_split_envs4": ["total_steps=10000", "eval.every_steps=0", "eval.episodes=2", "agent.actor_learner=true",
+                             "num_envs=4"],
 }
 
 
