@@ -33,6 +33,10 @@ LEVEL4 = ("experiment=level4", *LEVEL4_BEFORE)
 # 84x84 frames too); the runs made before keep the default, epsilon over the first 10%
 EPS_BEFORE = ("agent.exploration_fraction=0.1",)
 LEVEL2_64 = ("preprocess=gray64_stack4", *EPS_BEFORE, *BEFORE_DRQ)  # level 2's preset until 84x84 frames
+# level 3's recipe (its preset's settings since DrQ's pairing), spelled out for the other levels:
+# 84x84 frames, the game score, epsilon over the first 40k of 100k steps, random shifts with batches of 128
+RECIPE3 = ("preprocess=gray84_stack4", "reward=sparse", "total_steps=100000", "agent.exploration_fraction=0.4",
+           "agent.batch_size=128", "agent.augment=random_shift")
 STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4", *BEFORE_DRQ]
 ARENA2X = ["experiment=arena2x"]
 LEVEL5 = "kwargs.level={base: 5}"  # evaluate.py env_set: a curriculum checkpoint on level 5
@@ -179,13 +183,10 @@ def jobs() -> list[Job]:
     # level 4 with DrQ's pairing for the pixel cue test (100k steps, epsilon over the first 40k):
     # 3 seeds above the 64x64 preset's run, the level-4 preset since, level 4's pixel row
     out.append(Job("pix84_level4_b128shift", "pixels", "level4",
-                   ("experiment=level4", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
-                    "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift"),
+                   ("experiment=level4", *RECIPE3),
                    seeds=(0, 1, 2), note="pixels 84x84, DrQ's pairing"))
     out.append(Job("pix84_level4_b128shift_nocue", "cue", "level4",
-                   ("experiment=level4", "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
-                    "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift",
-                    "env.kwargs.level.show_goal_cue=false"),
+                   ("experiment=level4", *RECIPE3, "env.kwargs.level.show_goal_cue=false"),
                    seeds=(0, 1, 2), note="level 4 with DrQ's pairing, trained without the cue band"))
     # level 1 at the main job's own budget (python train.py: 100k steps), its pixel row; pix_level1
     # above is the same recipe stopped at 50k
@@ -193,15 +194,13 @@ def jobs() -> list[Job]:
     # levels 5 and the 2x arena with level 3's recipe (84x84, reward=sparse, 100k steps, epsilon over
     # the first 40k, DrQ's pairing), against their 64x64 presets' runs (pix_level5, pix_arena2x)
     for row, base in (("level5", ["experiment=level5"]), ("arena2x", ARENA2X)):
-        out.append(Job(f"pix84_{row}_b128shift", "drq_wide", row,
-                       (*base, "preprocess=gray84_stack4", "reward=sparse", "total_steps=100000",
-                        "agent.exploration_fraction=0.4", "agent.batch_size=128", "agent.augment=random_shift"),
-                       seeds=(0, 1, 2), note="pixels 84x84, DrQ's pairing"))
+        out.append(Job(f"pix84_{row}_b128shift", "drq_wide", row, (*base, *RECIPE3), seeds=(0, 1, 2),
+                       note="pixels 84x84, DrQ's pairing"))
     # the arena is 800 units wide: in an 84x84 frame an orb (24 units) is 2.5 pixels wide and 5 high;
     # 84x168 frames keep the pixels square, the orbs as wide as on level 2 (the resolution that helped there)
     wide = ("env.kwargs.obs_size=[84,168]", "preprocess.resize=[84,168]")
     out.append(Job("pix84x168_arena2x_b128shift", "drq_wide", "arena2x",
-                   (*named(out, "pix84_arena2x_b128shift").overrides, *wide), seeds=(0, 1, 2),
+                   (*ARENA2X, *RECIPE3, *wide), seeds=(0, 1, 2),
                    note="pixels 84x168 (square pixels), DrQ's pairing"))
     # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
     # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
@@ -215,10 +214,6 @@ def jobs() -> list[Job]:
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),
                    note="level 5 only"))
     return out
-
-
-def named(out: list[Job], name: str) -> Job:
-    return next(job for job in out if job.name == name)
 
 
 def load(path: Path) -> dict[str, Any] | None:
