@@ -235,7 +235,7 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--root", type=Path, default=ROOT,
                    help="the project checkout whose train.py and evaluate.py to run (checkpoints name its modules)")
     p.add_argument("--only", nargs="*", help="run names (e.g. pix_level2_s0), trained in this order")
-    p.add_argument("--record", type=Path, default=ROOT / "docs" / "data" / "ladder_record.json",
+    p.add_argument("--record", default=str(ROOT / "docs" / "data" / "ladder_record.json"),
                    help="collect: read and extend this record of finished runs and evaluations ('' for none)")
     p.add_argument("--no-collect", action="store_true",
                    help="run: stop after training (collect's evaluations take minutes; run collect once at the end)")
@@ -246,7 +246,7 @@ def main(argv: list[str] | None = None) -> None:
         run(args.group, args.out.resolve(), args.only)
         if args.no_collect:
             return
-    use_record(args.record if str(args.record) else None)
+    use_record(Path(args.record) if args.record else None)  # '' (not Path(''), which is '.'): no record
     print(collect(args.out.resolve(), args.images))
     save_record()
 

@@ -399,3 +399,18 @@ def test_the_record_keeps_a_finished_run_and_its_evaluations_after_the_run_direc
         assert lj.finished(job, out) == [] and lj.evaluate(str(run), dest, []) is None
     finally:
         lj.use_record(None)
+
+
+def test_collect_with_an_empty_record_option_reads_the_run_directories_only(tmp_path, monkeypatch):
+    """``ladder.py collect --record ''`` turns the record off (an empty string, not the folder '.')."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import ladder
+    import ladder_jobs as lj
+
+    seen = []
+    monkeypatch.setattr(ladder, "collect", lambda out, images: "")
+    monkeypatch.setattr(ladder, "use_record", lambda path: seen.append(path))
+    monkeypatch.setattr(ladder, "save_record", lambda: None)
+    ladder.main(["collect", "--out", str(tmp_path), "--record", ""])
+    ladder.main(["collect", "--out", str(tmp_path), "--record", str(tmp_path / "r.json")])
+    assert seen == [None, tmp_path / "r.json"] and lj.RECORD["path"] is None
