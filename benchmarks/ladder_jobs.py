@@ -175,7 +175,7 @@ def jobs() -> list[Job]:
     # level 2's DrQ seeds were still rising at 100k: twice the budget, epsilon over the same first 40k
     # steps, so its first 100k steps are the 100k run's (the same seed)
     out.append(Job("pix84_level2_b128shift_long", "long", "level2",
-                   ("experiment=level2", "total_steps=200000", "agent.exploration_fraction=0.2"), seeds=(1, 2),
+                   ("experiment=level2", "total_steps=200000", "agent.exploration_fraction=0.2"), seeds=(0, 1, 2),
                    note="the level-2 preset (DrQ's pairing) to 200k steps"))
     out.append(Job("pix84_level3_b128shift", "pixels", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),

@@ -56,6 +56,9 @@ VARIANTS: dict[str, list[str]] = {
     "sb3_mainjob_t2": [*SB3_MAINJOB, "torch_threads=2"],
     # both cores: acting and learning in two processes (orbcatch/dqn/actor_learner.py), one thread each
     "ours_split": ["agent.actor_learner=true"],
+    # the split with the actor stepping 4 envs (one batched forward for them; train_freq counts env
+    # steps, so the updates per env step stay the same)
+    "ours_split_envs4": ["agent.actor_learner=true", "num_envs=4"],
 }
 
 

@@ -110,3 +110,24 @@ def test_every_time_to_threshold_variant_composes_and_a_variant_may_change_a_com
     # COMMON pins one thread; the SB3 two-thread variant comes after it and wins
     assert threads["level1", "sb3_mainjob_t2"] == 2 and threads["level1", "sb3_mainjob"] == 1
     assert {n for (_, v), n in threads.items() if v != "sb3_mainjob_t2"} == {1}
+
+
+def test_the_layer_split_counts_the_same_flops_as_the_whole_update_and_feeds_each_layer_its_input():
+    """benchmarks.conv_layers: its layers' FLOPs in one update add up to benchmarks.flops' count of
+    the whole update (5 F - F_1 with Double DQN: forwards on s, s' twice, backward 2 F less the first
+    layer's input gradient), and each layer is timed on the shape the network gives it."""
+    import torch
+
+    from benchmarks import conv_layers, flops
+
+    rows = conv_layers.measure("small_cnn_64", repeats=1, peak=80.0)
+    assert [r["layer"] for r in rows] == ["conv 4->16 8x8/4 on (64, 64)", "conv 16->32 4x4/2 on (15, 15)",
+                                          "linear 1152->256", "linear 256->3"]
+    net = conv_layers.q_network(conv_layers.compose_config(["seed=0"]), (4, 64, 64), 3)
+    per_sample, layers = flops.forward_flops(net, net.scale(torch.zeros(1, 4, 64, 64, dtype=torch.uint8)))
+    batch = rows[0]["batch"]
+    assert batch == 32
+    whole = batch * (5 * per_sample - layers[0][1])  # 424.9 MFLOP: docs/benchmark.md's figure
+    assert abs(sum(r["update_mflop"] for r in rows) * 1e6 - whole) < 1.0
+    assert round(whole / 1e6, 1) == 424.9
+    assert all(r["fb_ms"] > r["fwd_ms"] > 0 for r in rows)  # a backward pass is never free
