@@ -137,7 +137,9 @@ def curriculum_table(out: Path) -> list[str]:
     return lines
 
 
-def curves(out: Path, base: dict[str, Any], path: Path) -> None:
+def curves(out: Path, base: dict[str, Any], path: Path) -> list[str]:
+    """docs/images/ladder_curves.png: every finished run's evaluations, a panel per row; returns the
+    legend's labels (each group once, whichever of its seeds were run)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -147,17 +149,17 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> None:
     by = {(j.group, j.row): j for j in jobs()}
     for ax, row in zip(axes.ravel(), ROWS, strict=True):
         for group, style, colour in (("pixels", "-o", "C0"), ("state", "--", "C1")):
-            for r in finished(by[(group, row)], out):
+            for i, r in enumerate(finished(by[(group, row)], out)):  # one legend entry per group
                 h = r["history"]
                 ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], style, ms=3, color=colour,
-                        label=f"DQN from {group}" if r["seed"] == 0 else None)
+                        label=f"DQN from {group}" if i == 0 else None)
         extra = [j for j in jobs() if j.row == row and (j.group == "drq_wide" or
                                                          (j.group == "reward" and j.name.startswith("rew_pix")))]
         for job, colour in zip(extra, ("C2", "C3", "C4", "C5"), strict=False):
-            for r in finished(job, out):
+            for i, r in enumerate(finished(job, out)):
                 h = r["history"]
                 ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], "-", color=colour,
-                        label=f"DQN from {job.note}" if r["seed"] == min(job.seeds) else None)
+                        label=f"DQN from {job.note}" if i == 0 else None)
         for name, colour in (("expert", "green"), ("random", "red")):
             if row in base:
                 ax.axhline(base[row][name]["return_mean"], color=colour, ls=":", label=name)
@@ -170,6 +172,8 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> None:
     fig.tight_layout(rect=(0, 0.05, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=80)
+    plt.close(fig)
+    return list(handles)
 
 
 def recipe_table(out: Path, base: dict[str, Any], row: str, variants: tuple[tuple[str, str], ...]) -> list[str]:

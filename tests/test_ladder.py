@@ -414,3 +414,22 @@ def test_collect_with_an_empty_record_option_reads_the_run_directories_only(tmp_
     ladder.main(["collect", "--out", str(tmp_path), "--record", ""])
     ladder.main(["collect", "--out", str(tmp_path), "--record", str(tmp_path / "r.json")])
     assert seen == [None, tmp_path / "r.json"] and lj.RECORD["path"] is None
+
+
+def test_the_curves_label_each_group_once_whichever_seeds_were_run(tmp_path):
+    """benchmarks/ladder.curves: a row whose only finished pixel run is seed 2 (level 4's recorded
+    run) still names its group in the legend, and the picture is written."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder import curves
+
+    from ladder_jobs import use_record
+
+    use_record(None)
+    run = tmp_path / "pix84_level4_b128shift_s2"
+    run.mkdir()
+    (run / "eval.json").write_text(json.dumps({"history": [{"step": 10_000, "return_mean": -4.0},
+                                                            {"step": 20_000, "return_mean": -3.0}]}))
+    base = {"level4": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.6}}}
+    labels = curves(tmp_path, base, tmp_path / "curves.png")
+    assert labels == ["DQN from pixels", "expert", "random"]
+    assert (tmp_path / "curves.png").stat().st_size > 10_000
