@@ -421,7 +421,6 @@ def test_the_curves_label_each_group_once_whichever_seeds_were_run(tmp_path):
     run) still names its group in the legend, and the picture is written."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from ladder import curves
-
     from ladder_jobs import use_record
 
     use_record(None)
