@@ -19,7 +19,6 @@ the peak, the update cannot reach the limit however little the rest costs.
 
 from __future__ import annotations
 
-import argparse
 import os
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -27,7 +26,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import torch  # noqa: E402
 from torch import nn  # noqa: E402
 
-from benchmarks.flops import NETS, best_seconds, peak_mm  # noqa: E402
+from benchmarks.flops import NETS, best_seconds, prepared_cli  # noqa: E402
 from orbcatch.config.build import env_factory, q_network  # noqa: E402
 from orbcatch.config.compose import compose_config  # noqa: E402
 
@@ -118,15 +117,7 @@ def report(rows: list[dict]) -> None:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--nets", nargs="+", default=["small_cnn_64"],
-                        choices=[n for n in NETS if "cnn" in n])
-    parser.add_argument("--repeats", type=int, default=40, help="timed calls per figure (the least is kept)")
-    parser.add_argument("--threads", type=int, default=1)
-    args = parser.parse_args()
-    torch.set_num_threads(args.threads)
-    torch.manual_seed(0)
-    peak = max(peak_mm(1024), peak_mm(2048))
+    args, peak = prepared_cli(__doc__.splitlines()[0], [n for n in NETS if "cnn" in n], ["small_cnn_64"])
     print(f"torch {torch.__version__}, {args.threads} thread(s); CPU time per call, the least of --repeats; "
           f"load average {', '.join(f'{x:.1f}' for x in os.getloadavg())}")
     for name in args.nets:

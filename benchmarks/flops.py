@@ -206,15 +206,21 @@ def report(r: dict, peak: float) -> None:
     print(f"       the rest (Python, loss, targets, ops)   {rest * ms:8.3f} ms")
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--nets", nargs="+", default=list(NETS), choices=list(NETS))
+def prepared_cli(description: str, nets: list[str], default: list[str]) -> tuple[argparse.Namespace, float]:
+    """The options of this script and of ``benchmarks.conv_layers`` (--nets, --repeats, --threads),
+    the thread count set, and this CPU's mm peak at it (GFLOP/s)."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--nets", nargs="+", default=default, choices=nets)
     parser.add_argument("--repeats", type=int, default=40, help="timed calls per figure (the least is kept)")
     parser.add_argument("--threads", type=int, default=1)
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)
-    peak = max(peak_mm(1024), peak_mm(2048))
+    return args, max(peak_mm(1024), peak_mm(2048))
+
+
+def main() -> None:
+    args, peak = prepared_cli(__doc__.splitlines()[0], list(NETS), list(NETS))
     print(f"torch {torch.__version__}, {args.threads} thread(s); peak: torch.mm float32 (the better of 1024^2 "
           f"and 2048^2) {peak:.1f} GFLOP/s; CPU time per call, the least of --repeats; "
           f"load average {', '.join(f'{x:.1f}' for x in os.getloadavg())}")
