@@ -36,6 +36,7 @@ from ladder_ablations import (  # noqa: E402
     baseline_row,
     drq_long_table,
     drq_table,
+    level5_diag_table,
     long_table,
     pixel_ablation_table,
     pixel_replay_table,
@@ -89,7 +90,7 @@ def baselines(out: Path) -> dict[str, Any]:
     cached = load(cache) or {}
     for job in jobs():
         key = job.row if job.group == "pixels" else job.name
-        if job.group not in ("pixels", "ablation") or key in cached:
+        if job.group not in ("pixels", "ablation", "level5diag") or key in cached:
             continue
         cfg = compose(job.overrides)
         level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
@@ -222,6 +223,8 @@ def collect(out: Path, images: Path) -> str:
             "## Levels 5 and the 2x arena with level 3's recipe",
             *recipe_table(out, base, "level5", WIDE_RECIPES["level5"]), "",
             *recipe_table(out, base, "arena2x", WIDE_RECIPES["arena2x"]), "",
+            "## Why level 5 is not learned: one of its three changes taken back (state vector)",
+            *level5_diag_table(out, base), "",
             "## Reward: potential shaping vs the sparse game score", *reward_table(out, base), "",
             "## Curriculum vs scratch (state vector, evaluated on level 5)", *curriculum_table(out), "",
             "## The cue band in small frames", *band_contrast()]

@@ -226,3 +226,27 @@ def drq_table(out: Path, base: dict[str, Any]) -> list[str]:
             lines.append(f"{_score_row(label, r, marks)} {r['wall_seconds'] / 60:.1f} min |")
     lines.append(baseline_row(base, "level2", len(marks) + 2))
     return lines
+
+
+def level5_diag_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 5 from the state vector (state2's agent, 60k steps) against level 5 with one of the
+    three things that set it apart from level 4 taken back (group level5diag): each run's final
+    score and the mean of its evaluations from 30k on, beside the random agent and the expert on
+    the same (changed) level, and that mean's fraction of the way from random to the expert."""
+    lines = ["| level 5, state vector, 60k steps | seeds | final, each seed | mean at 30k-60k, each seed "
+             "| random | expert | (mean - random) / (expert - random), median |", "|---|---|---|---|---|---|---|"]
+    named = {j.name: j for j in jobs()}
+    rows = [("level 5 as it is", named["state2_level5"], base.get("level5", {}))]
+    rows += [(f"{j.note}: `{j.extra['change']}`", j, base.get(j.name, {})) for j in jobs() if j.group == "level5diag"]
+    for label, job, b in rows:
+        runs = finished(job, out)
+        if not runs or "random" not in b:
+            continue
+        late = [sum(x) / len(x) for x in ([h["return_mean"] for h in r["history"] if h["step"] >= 30_000]
+                                           for r in runs) if x]
+        rnd, exp = b["random"]["return_mean"], b["expert"]["return_mean"]
+        finals = ", ".join(f"{r['return_mean']:.1f}" for r in runs)
+        lines.append(f"| {label} | {len(runs)} | {finals} "
+                     f"| {', '.join(f'{m:.1f}' for m in late)} | {rnd:.1f} | {exp:.1f} | {median((m - rnd) / (exp - rnd) for m in late):.2f} |")
+    return lines
+

@@ -209,6 +209,15 @@ def jobs() -> list[Job]:
         out.append(Job(f"state2_{row}", "state2", row, (*base, *STATE, "total_steps=60000", "agent.learning_starts=1000",
                                                          "eval.every_steps=10000", "reward=sparse", "agent.train_freq=2"),
                        seeds=(0, 1, 2), note="state vector, train_freq 2, sparse, 60k"))
+    # why level 5 is not learned even from the state vector: level 5 is level 4 plus pegs, a 1.5x
+    # wider arena and 4 orbs every 10 steps; state2's agent with one of the three taken back each
+    state5 = next(j for j in out if j.name == "state2_level5").overrides
+    for name, change, note in (("nopegs", ("env.kwargs.level.obstacles=[]",), "no pegs"),
+                               ("narrow", ("env.kwargs.level.arena_scale=1.0",), "level 4's width (arena 1.0)"),
+                               ("orbs3", ("env.kwargs.level.max_orbs=3", "env.kwargs.level.spawn_interval=12"),
+                                "level 4's orbs (3, every 12 steps)")):
+        out.append(Job(f"diag5_{name}", "level5diag", "level5", (*state5, *change), seeds=(0, 1),
+                       note=note, extra={"change": " ".join(change)}))
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),
