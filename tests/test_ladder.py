@@ -432,3 +432,33 @@ def test_the_curves_label_each_group_once_whichever_seeds_were_run(tmp_path):
     labels = curves(tmp_path, base, tmp_path / "curves.png")
     assert labels == ["DQN from pixels", "expert", "random"]
     assert (tmp_path / "curves.png").stat().st_size > 10_000
+
+
+def test_the_level5_diagnostics_take_back_one_change_each_and_are_read_against_their_own_level(tmp_path):
+    """benchmarks/ladder_jobs group level5diag: state2's level-5 job plus exactly its change; the
+    table reads each run's evaluations from 30k on against random and expert on the changed level."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_ablations import level5_diag_table
+    from ladder_jobs import jobs, use_record
+
+    use_record(None)
+    named = {j.name: j for j in jobs()}
+    base5 = named["state2_level5"].overrides
+    for name in ("diag5_nopegs", "diag5_narrow", "diag5_orbs3"):
+        job = named[name]
+        assert job.overrides[:len(base5)] == base5 and " ".join(job.overrides[len(base5):]) == job.extra["change"]
+
+    def write(name, seed, scores):
+        history = [{"step": 10_000 * (i + 1), "return_mean": s} for i, s in enumerate(scores)]
+        (tmp_path / f"{name}_s{seed}").mkdir()
+        (tmp_path / f"{name}_s{seed}" / "eval.json").write_text(json.dumps({"history": history, "return_mean": scores[-1]}))
+
+    write("state2_level5", 0, [-5, -5, -4, -4, -3, -3])  # mean at 30k-60k: -3.5
+    write("diag5_nopegs", 0, [-4, -2, 0, 2, 4, 6])  # 3.0
+    write("diag5_nopegs", 1, [-4, -2, 0, 0, 0, 0])  # 0.0
+    base = {"level5": {"random": {"return_mean": -4.5}, "expert": {"return_mean": 5.5}},
+            "diag5_nopegs": {"random": {"return_mean": -5.0}, "expert": {"return_mean": 15.0}}}
+    lines = level5_diag_table(tmp_path, base)
+    assert lines[2] == "| level 5 as it is | 1 | -3.0 | -3.5 | -4.5 | 5.5 | 0.10 |"
+    assert lines[3] == "| no pegs: `env.kwargs.level.obstacles=[]` | 2 | 6.0, 0.0 | 3.0, 0.0 | -5.0 | 15.0 | 0.33 |"
+    assert len(lines) == 4  # the two changes without runs are left out
