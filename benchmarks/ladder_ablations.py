@@ -172,8 +172,8 @@ def drq_long_table(out: Path, base: dict[str, Any]) -> list[str]:
     lines = _header("level 2, pixels, the preset (DrQ's pairing)", marks)
     named = {j.name: j for j in jobs()}
     for name, label in (("pix84_level2_b128shift", "100k (the preset's runs)"), ("pix84_level2_b128shift_long", "200k")):
-        for r in finished(named[name], out):
-            lines.append(_score_row(label, r, marks))
+        for r, stopped in finished_or_stopped(named[name], out):
+            lines.append(_score_row(label + (f" (stopped after {stopped // 1000}k)" if stopped else ""), r, marks))
     lines.append(baseline_row(base, "level2", len(marks) + 1))
     return lines
 
@@ -201,16 +201,25 @@ def pixel_replay_table(out: Path, base: dict[str, Any]) -> list[str]:
         lines.append(_score_row("the preset before DrQ", r, marks))
     for name in ("pix84_level2_freq1", "pix84_level2_batch128"):  # DrQ's pairing: drq_table
         job = named[name]
-        for seed in job.seeds:
-            run_dir = job.run_dir(out, seed)
-            done = {r["seed"]: r for r in finished(job, out)}
-            if seed in done:
-                lines.append(_score_row(f"{job.note}: `{' '.join(job.overrides[1:])}`", done[seed], marks))
-            elif (history := tb_history(run_dir) if (run_dir / "tb").is_dir() else []):
-                r = {"seed": seed, "history": history, "catch_rate": history[-1]["catch_rate"]}
-                lines.append(_score_row(f"{job.note}: `{' '.join(job.overrides[1:])}` (stopped after "
-                                        f"{history[-1]['step'] // 1000}k)", r, marks))
+        for r, stopped in finished_or_stopped(job, out):
+            label = f"{job.note}: `{' '.join(job.overrides[1:])}`"
+            lines.append(_score_row(label + (f" (stopped after {stopped // 1000}k)" if stopped else ""), r, marks))
     return lines
+
+
+def finished_or_stopped(job: Any, out: Path) -> list[tuple[dict[str, Any], int | None]]:
+    """Each seed's finished run (eval.json, or the record's copy), else the evaluations a run stopped
+    early (SIGTERM, no eval.json) logged to TensorBoard, with the step it stopped after."""
+    done = {r["seed"]: r for r in finished(job, out)}
+    runs = []
+    for seed in job.seeds:
+        run_dir = job.run_dir(out, seed)
+        if seed in done:
+            runs.append((done[seed], None))
+        elif (history := tb_history(run_dir) if (run_dir / "tb").is_dir() else []):
+            runs.append(({"seed": seed, "history": history, "catch_rate": history[-1]["catch_rate"]},
+                         history[-1]["step"]))
+    return runs
 
 
 def drq_table(out: Path, base: dict[str, Any]) -> list[str]:

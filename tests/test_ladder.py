@@ -462,3 +462,23 @@ def test_the_level5_diagnostics_take_back_one_change_each_and_are_read_against_t
     assert lines[2] == "| level 5 as it is | 1 | -3.0 | -3.5 | -4.5 | 5.5 | 0.10 |"
     assert lines[3] == "| no pegs: `env.kwargs.level.obstacles=[]` | 2 | 6.0, 0.0 | 3.0, 0.0 | -5.0 | 15.0 | 0.33 |"
     assert len(lines) == 4  # the two changes without runs are left out
+
+
+def test_a_200k_run_stopped_early_is_read_from_its_tensorboard_events_and_says_where_it_stopped(tmp_path):
+    """benchmarks/ladder_ablations.drq_long_table via finished_or_stopped: a run killed before its
+    eval.json (SIGTERM) still gives its evaluations, from the run's tb/ events."""
+    from torch.utils.tensorboard import SummaryWriter
+
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_ablations import drq_long_table
+    from ladder_jobs import use_record
+
+    use_record(None)
+    writer = SummaryWriter(str(tmp_path / "pix84_level2_b128shift_long_s2" / "tb"))
+    for step, score, rate in ((50_000, 2.0, 0.5), (100_000, 6.0, 0.7), (120_000, 8.5, 0.75)):
+        writer.add_scalar("eval/return_mean", score, step)
+        writer.add_scalar("eval/catch_rate", rate, step)
+    writer.close()
+    lines = drq_long_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
+    assert lines[2] == "| 200k (stopped after 120k) | 2 | 2.0 | 6.0 | 8.5 |  |  |  |  | 8.5 (120k) | 75% |"
+    assert len(lines) == 4
