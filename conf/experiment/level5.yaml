@@ -4,6 +4,9 @@
 # 50,000 steps in 12.3 min -> game score -5.1, 17% of the good orbs caught; random -4.7,
 # scripted expert 5.8.  NOT learned: at the random agent's level (the budget is what this
 # machine had left, not a recommendation).
+# Why (docs/ladder.md, "Why level 5 is not learned"): even from the state vector it stays near
+# random; taking back one of pegs / width / orbs lifts it from 0.08 to 0.11-0.22 of the way to the
+# expert, level 4 (all three back) reaches 0.38: the difficulties add up, none blocks alone.
 # Reproduce: python train.py experiment=level5 (add torch_threads=1 to match).
 defaults:
   - override /env: level5
