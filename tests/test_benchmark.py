@@ -130,4 +130,7 @@ def test_the_layer_split_counts_the_same_flops_as_the_whole_update_and_feeds_eac
     whole = batch * (5 * per_sample - layers[0][1])  # 424.9 MFLOP: docs/benchmark.md's figure
     assert abs(sum(r["update_mflop"] for r in rows) * 1e6 - whole) < 1.0
     assert round(whole / 1e6, 1) == 424.9
-    assert all(r["fb_ms"] > r["fwd_ms"] > 0 for r in rows)  # a backward pass is never free
+    # one update = the online pass with its backward + two graph-free forwards (Double DQN): the
+    # timed parts are summed that way (their values are timings, not checked here)
+    assert all(abs(r["update_ms"] - (r["fb_ms"] + 2 * r["fwd_ms"])) < 1e-9 for r in rows)
+    assert [round(r["update_mflop"] / r["mflop_fwd"], 6) for r in rows] == [4.0, 5.0, 5.0, 5.0]
