@@ -26,7 +26,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import torch  # noqa: E402
 from torch import nn  # noqa: E402
 
-from benchmarks.flops import NETS, best_seconds, prepared_cli  # noqa: E402
+from benchmarks.flops import NETS, best_seconds, forward_flops, prepared_cli  # noqa: E402
 from orbcatch.config.build import env_factory, q_network  # noqa: E402
 from orbcatch.config.compose import compose_config  # noqa: E402
 
@@ -51,16 +51,6 @@ def layer_inputs(net: nn.Module, example: torch.Tensor) -> list[tuple[nn.Module,
     return seen
 
 
-def flops_of(module: nn.Module, x: torch.Tensor) -> int:
-    """FLOPs of one forward pass of ``module`` on the batch ``x`` (2 per multiply-add)."""
-    with torch.no_grad():
-        y = module(x)
-    if isinstance(module, nn.Conv2d):
-        kh, kw = module.kernel_size
-        return 2 * (module.in_channels // module.groups) * kh * kw * y.numel()
-    return 2 * module.in_features * y.numel()
-
-
 def measure(name: str, repeats: int, peak: float) -> list[dict]:
     overrides, _ = NETS[name]
     cfg = compose_config([*overrides, "seed=0", f"torch_threads={torch.get_num_threads()}"])
@@ -72,9 +62,9 @@ def measure(name: str, repeats: int, peak: float) -> list[dict]:
     frames = torch.randint(0, 256, (batch, *obs_shape), dtype=torch.uint8)
     example = net.scale(frames)
     forwards = 2 if cfg.agent.get("double_dqn") else 1
-    rows = []
+    rows, per_sample = [], [f for _, f in forward_flops(net, example)[1]]  # the same order as the layers
     for i, (module, x) in enumerate(layer_inputs(net, example)):
-        f = flops_of(module, x)
+        f = per_sample[i] * batch
         x_grad = x.clone(memory_format=torch.preserve_format).requires_grad_(i > 0)
 
         def fwd(module=module, x=x) -> None:
