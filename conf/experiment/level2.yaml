@@ -5,6 +5,8 @@
 # 100,000 steps in 42-59 min -> game score 5.7 [1.8, 6.1] (median [min, max]), 68% [58%, 69%] of
 # the good orbs caught; random -4.3, scripted expert 15.5.  NOT learned to the expert's level
 # (0.37 of it; half the way from random to the expert).
+# Twice the budget (total_steps=200000 agent.exploration_fraction=0.2, epsilon over the same 40k;
+# 100-116 min a seed on one core): 8.7 [6.1, 9.0], 73% caught, 0.56 of the expert (3 seeds).
 # DrQ's pairing (Kostrikov et al. 2021): each sampled frame shifted by up to 4 pixels
 # (agent.augment=random_shift) and batches of 128.  The same preset with batches of 32 and no
 # shifts scored 0.7 [-1.3, 0.8] (53% caught) at 100k in 25-31 min; every DrQ seed ended above
