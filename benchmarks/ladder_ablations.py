@@ -131,6 +131,13 @@ def _header(first: str, marks: tuple[int, ...]) -> list[str]:
             "|---|---|" + "---|" * len(marks) + "---|---|"]
 
 
+def late_mean(r: dict[str, Any], start: int = 30_000) -> float | None:
+    """The mean of a run's evaluations from ``start`` on (after epsilon's fall on a 60k-step run),
+    steadier than one 10-episode evaluation; None if it has none there."""
+    late = [h["return_mean"] for h in r["history"] if h["step"] >= start]
+    return sum(late) / len(late) if late else None
+
+
 def state_diag_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2 from the state vector, 60k steps: the preset's agent against one change each
     (group statediag), every evaluation's game score; then each setting's mean over its seeds
@@ -141,12 +148,12 @@ def state_diag_table(out: Path, base: dict[str, Any]) -> list[str]:
         label = job.note + (f": `{job.extra['change']}`" if job.extra["change"] else "")
         for r in finished(job, out):
             lines.append(_score_row(label, r, marks))
-            late.setdefault(label, []).append([h["return_mean"] for h in r["history"] if h["step"] >= 30_000])
+            late.setdefault(label, []).append(late_mean(r))
     exp = base.get("level2", {}).get("expert", {}).get("return_mean")
     lines += ["", "| level 2, state vector | seeds | mean of the evaluations at 30k-60k | each seed's |",
               "|---|---|---|---|"]
     for label, per_seed in late.items():
-        means = [sum(s) / len(s) for s in per_seed if s]
+        means = [m for m in per_seed if m is not None]
         lines.append(f"| {label} | {len(means)} | {sum(means) / len(means):.1f} "
                      f"| {', '.join(f'{m:.1f}' for m in means)} |")
     if exp is not None:
@@ -173,7 +180,7 @@ def drq_long_table(out: Path, base: dict[str, Any]) -> list[str]:
     named = {j.name: j for j in jobs()}
     for name, label in (("pix84_level2_b128shift", "100k (the preset's runs)"), ("pix84_level2_b128shift_long", "200k")):
         for r, stopped in finished_or_stopped(named[name], out):
-            lines.append(_score_row(label + (f" (stopped after {stopped // 1000}k)" if stopped else ""), r, marks))
+            lines.append(_score_row(label + stopped, r, marks))
     lines.append(baseline_row(base, "level2", len(marks) + 1))
     return lines
 
@@ -202,23 +209,23 @@ def pixel_replay_table(out: Path, base: dict[str, Any]) -> list[str]:
     for name in ("pix84_level2_freq1", "pix84_level2_batch128"):  # DrQ's pairing: drq_table
         job = named[name]
         for r, stopped in finished_or_stopped(job, out):
-            label = f"{job.note}: `{' '.join(job.overrides[1:])}`"
-            lines.append(_score_row(label + (f" (stopped after {stopped // 1000}k)" if stopped else ""), r, marks))
+            lines.append(_score_row(f"{job.note}: `{' '.join(job.overrides[1:])}`{stopped}", r, marks))
     return lines
 
 
-def finished_or_stopped(job: Any, out: Path) -> list[tuple[dict[str, Any], int | None]]:
-    """Each seed's finished run (eval.json, or the record's copy), else the evaluations a run stopped
-    early (SIGTERM, no eval.json) logged to TensorBoard, with the step it stopped after."""
+def finished_or_stopped(job: Any, out: Path) -> list[tuple[dict[str, Any], str]]:
+    """Each seed's finished run (eval.json, or the record's copy) with an empty label suffix, else
+    the evaluations a run stopped early (SIGTERM, no eval.json) logged to TensorBoard, with the
+    suffix " (stopped after <N>k)" for its table row."""
     done = {r["seed"]: r for r in finished(job, out)}
     runs = []
     for seed in job.seeds:
         run_dir = job.run_dir(out, seed)
         if seed in done:
-            runs.append((done[seed], None))
+            runs.append((done[seed], ""))
         elif (history := tb_history(run_dir) if (run_dir / "tb").is_dir() else []):
             runs.append(({"seed": seed, "history": history, "catch_rate": history[-1]["catch_rate"]},
-                         history[-1]["step"]))
+                         f" (stopped after {history[-1]['step'] // 1000}k)"))
     return runs
 
 
@@ -251,11 +258,10 @@ def level5_diag_table(out: Path, base: dict[str, Any]) -> list[str]:
         runs = finished(job, out)
         if not runs or "random" not in b:
             continue
-        late = [sum(x) / len(x) for x in ([h["return_mean"] for h in r["history"] if h["step"] >= 30_000]
-                                           for r in runs) if x]
+        late = [m for m in map(late_mean, runs) if m is not None]
         rnd, exp = b["random"]["return_mean"], b["expert"]["return_mean"]
         finals = ", ".join(f"{r['return_mean']:.1f}" for r in runs)
-        lines.append(f"| {label} | {len(runs)} | {finals} "
-                     f"| {', '.join(f'{m:.1f}' for m in late)} | {rnd:.1f} | {exp:.1f} | {median((m - rnd) / (exp - rnd) for m in late):.2f} |")
+        fraction = median((m - rnd) / (exp - rnd) for m in late)
+        lines.append(f"| {label} | {len(runs)} | {finals} | {', '.join(f'{m:.1f}' for m in late)} "
+                     f"| {rnd:.1f} | {exp:.1f} | {fraction:.2f} |")
     return lines
-
