@@ -24,6 +24,7 @@ per_alpha: 0.6
 per_beta0: 0.4            # importance-weight exponent, annealed to 1 over the run
 augment: null             # null | random_shift: shift sampled frames by up to augment_pad pixels (DrQ; dqn/augment.py)
 augment_pad: 4
+aux_state_weight: 0.0     # lambda of an auxiliary loss predicting OrbCatch's state vector from the frames (orbcatch/dqn/aux_state.py; 0: off)
 impl: auto                # textbook (orbcatch/dqn/agent.py) | fast (orbcatch/dqn/fast.py, same numbers) | auto: fast where it is the same computation
 agent_class: null         # your DQNAgent subclass, e.g. my_dqn.MyDQN (then the textbook update is used)
 actor_learner: false      # true: acting and learning in two processes, the replay memory shared (orbcatch/dqn/actor_learner.py, Ape-X style); auto: where it wins (dqn/shared_replay.split_decision)

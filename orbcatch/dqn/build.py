@@ -5,12 +5,13 @@ from __future__ import annotations
 import gymnasium as gym
 import torch
 from hydra.utils import get_object
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
 from orbcatch.config.build import q_network
 from orbcatch.config.checks import require
 from orbcatch.dqn.agent import LOSSES, OPTIMIZERS, DQNAgent
 from orbcatch.dqn.augment import AUGMENTS, make_augment
+from orbcatch.dqn.aux_state import AuxStateDQNAgent
 from orbcatch.dqn.fast import IMPLS, select_impl
 from orbcatch.dqn.replay import ReplayMemory
 from orbcatch.dqn.shared_replay import check_actor_learner
@@ -43,7 +44,34 @@ def check_dqn(cfg: DictConfig) -> None:
     require(a.get("augment") in AUGMENTS, "agent.augment", a.get("augment"), str(list(AUGMENTS)))
     require(a.get("impl", "auto") in IMPLS, "agent.impl", a.get("impl"), str(list(IMPLS)))
     agent_class(cfg)  # importable and a DQNAgent subclass
+    check_aux_state(cfg)
     check_actor_learner(cfg)  # agent.actor_learner's keys (orbcatch/dqn/actor_learner.py)
+
+
+def aux_weight(cfg: DictConfig) -> float:
+    """``agent.aux_state_weight``: lambda of the auxiliary state loss (dqn/aux_state.py), 0 = off."""
+    return float(cfg.agent.get("aux_state_weight", 0.0) or 0.0)
+
+
+def check_aux_state(cfg: DictConfig) -> None:
+    """The auxiliary state loss's key and what it cannot be combined with, one line each."""
+    a, weight = cfg.agent, cfg.agent.get("aux_state_weight", 0.0)
+    require(weight is None or (isinstance(weight, (int, float)) and weight >= 0), "agent.aux_state_weight",
+            weight, "a number >= 0 (0: off)")
+    if not aux_weight(cfg):
+        return
+    obs_type = OmegaConf.select(cfg, "env.kwargs.obs_type")
+    if cfg.env.get("family") != "orbcatch" or obs_type != "pixels":
+        raise ConfigError(f"agent.aux_state_weight = {weight} needs OrbCatch from pixels (its state vector is "
+                          f"the target); env {cfg.env.get('id')} with obs_type {obs_type!r}; allowed: "
+                          "an OrbCatch env with env.kwargs.obs_type=pixels, or agent.aux_state_weight=0")
+    for key, bad, allowed in (("agent_class", a.get("agent_class"), "null"),
+                              ("impl", a.get("impl", "auto") if a.get("impl", "auto") == "fast" else None, "auto or textbook"),
+                              ("actor_learner", a.get("actor_learner") if a.get("actor_learner") is True else None,
+                               "false or auto")):
+        if bad:
+            raise ConfigError(f"agent.{key} = {bad!r} with agent.aux_state_weight = {weight}: the auxiliary loss is "
+                              f"its own agent (orbcatch/dqn/aux_state.py) in one process; allowed: agent.{key}={allowed}")
 
 
 def agent_class(cfg: DictConfig) -> type[DQNAgent]:
@@ -62,17 +90,21 @@ def agent_class(cfg: DictConfig) -> type[DQNAgent]:
     return cls
 
 
-def dqn_agent(cfg: DictConfig, obs_shape: tuple[int, ...], n_actions: int, device: torch.device) -> DQNAgent:
+def dqn_agent(cfg: DictConfig, obs_shape: tuple[int, ...], n_actions: int, device: torch.device,
+              aux_dim: int = 0) -> DQNAgent:
     """The configured agent: the textbook ``DQNAgent`` (or a subclass), or its speed path
-    ``FastDQNAgent`` where that is the same computation (``agent.impl``, dqn/fast.py)."""
+    ``FastDQNAgent`` where that is the same computation (``agent.impl``, dqn/fast.py); with
+    ``agent.aux_state_weight > 0`` the DQN with the auxiliary state loss (dqn/aux_state.py)."""
     a, net = cfg.agent, q_network(cfg, obs_shape, n_actions)
+    kwargs = dict(lr=a.lr, gamma=a.gamma, loss=a.loss, optimizer=a.optimizer, max_grad_norm=a.max_grad_norm,
+                  double_dqn=a.double_dqn, tau=a.tau, adam_eps=a.adam_eps, device=device, seed=cfg.seed)
+    if aux_weight(cfg):
+        return AuxStateDQNAgent(net, n_actions, aux_dim=aux_dim, aux_weight=aux_weight(cfg), **kwargs)
     cls = select_impl(a.get("impl", "auto"), agent_class(cfg), net)
-    return cls(net, n_actions, lr=a.lr, gamma=a.gamma, loss=a.loss, optimizer=a.optimizer,
-               max_grad_norm=a.max_grad_norm, double_dqn=a.double_dqn, tau=a.tau, adam_eps=a.adam_eps,
-               device=device, seed=cfg.seed)
+    return cls(net, n_actions, **kwargs)
 
 
-def replay_memory(cfg: DictConfig, obs_space: gym.spaces.Box, num_envs: int) -> ReplayMemory:
+def replay_memory(cfg: DictConfig, obs_space: gym.spaces.Box, num_envs: int, aux_dim: int = 0) -> ReplayMemory:
     a, stack = cfg.agent, int(cfg.preprocess.get("frame_stack", 1)) if "preprocess" in cfg else 1
     # frame de-duplication needs the stack as it is; a student's wrapper that reshapes it
     # (an extra channel, say) gets whole observations stored instead
@@ -80,4 +112,5 @@ def replay_memory(cfg: DictConfig, obs_space: gym.spaces.Box, num_envs: int) -> 
     return ReplayMemory(a.buffer_size, obs_space.shape, obs_space.dtype, n_envs=num_envs,
                         frame_stack=stack if is_stacked else 1, n_step=a.n_step, gamma=a.gamma,
                         prioritized=a.prioritized, alpha=a.per_alpha, seed=cfg.seed,
-                        augment=make_augment(a.get("augment"), a.get("augment_pad", 4), tuple(obs_space.shape)))
+                        augment=make_augment(a.get("augment"), a.get("augment_pad", 4), tuple(obs_space.shape)),
+                        aux_dim=aux_dim)

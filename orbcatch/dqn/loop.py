@@ -18,7 +18,8 @@ from omegaconf import OmegaConf
 
 from orbcatch.config.build import vector_env
 from orbcatch.dqn.actor_learner import train_actor_learner
-from orbcatch.dqn.build import dqn_agent, replay_memory
+from orbcatch.dqn.aux_state import state_targets
+from orbcatch.dqn.build import aux_weight, dqn_agent, replay_memory
 from orbcatch.dqn.shared_replay import split_decision
 from orbcatch.experiment.context import RunContext, TrainingDiverged
 from orbcatch.plugins import linear_schedule
@@ -39,13 +40,15 @@ def train_dqn(ctx: RunContext) -> dict[str, Any]:
     a, n_envs, total_steps = SimpleNamespace(**OmegaConf.to_container(cfg.agent, resolve=True)), cfg.num_envs, cfg.total_steps
     envs, env_version = vector_env(ctx.env_factory, n_envs), ctx.env_version
     obs_space, n_actions = envs.single_observation_space, int(envs.single_action_space.n)
-    agent = dqn_agent(cfg, obs_space.shape, n_actions, ctx.device)
+    aux_dim = envs.get_attr("state_size")[0] if aux_weight(cfg) else 0  # the auxiliary state loss's x(s)
+    agent = dqn_agent(cfg, obs_space.shape, n_actions, ctx.device, aux_dim)
     explore = build_exploration(cfg)  # None: the agent's own epsilon-greedy
     check_plugins(cfg, ctx.env_factory, agent.q_network, explore, n_actions)
-    memory = replay_memory(cfg, obs_space, n_envs)
+    memory = replay_memory(cfg, obs_space, n_envs, aux_dim)
     ctx.log_start(agent.q_network, memory)
     global_step = ctx.restore(agent, memory)
     obs = ctx.restore_envs(envs, envs.reset(seed=cfg.seed + global_step)[0])  # mid-episode, where saved
+    aux = state_targets(envs) if aux_dim else None  # x(s) of obs, stored with it (dqn/aux_state.py)
     exploration_steps = int(a.exploration_fraction * total_steps)
     cadence = ctx.loop_state({"next_update": max(a.learning_starts, global_step) + a.train_freq,
                               "next_sync": global_step + a.target_update_interval})  # as saved, when exact
@@ -68,8 +71,9 @@ def train_dqn(ctx: RunContext) -> dict[str, Any]:
             for i in np.flatnonzero(infos["_final_obs"]):
                 real_next[i] = infos["final_obs"][i]
             ctx.log_episodes(infos["final_info"], infos["_final_info"], global_step + n_envs)
-        memory.add(obs, actions, rewards, real_next, terminated, truncated)
+        memory.add(obs, actions, rewards, real_next, terminated, truncated, aux)
         obs = next_obs
+        aux = state_targets(envs) if aux_dim else None  # x(s) of the new obs (a reset one after an end)
         global_step += n_envs
 
         # --- learn: gradient_steps updates on minibatches from D, every train_freq env steps

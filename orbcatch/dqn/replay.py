@@ -38,6 +38,7 @@ class ReplayBatch(NamedTuple):
     discounts: np.ndarray  # (batch,) float32: gamma^m
     weights: np.ndarray  # (batch,) float32: importance weights (1 without prioritized replay)
     indices: np.ndarray  # (batch,) flat slot indices, for update_priorities
+    aux: np.ndarray | None = None  # (batch, aux_dim) float32: the state vector of s (aux_state.py), or None
 
     def split(self, n: int) -> list[ReplayBatch]:
         """``n`` equal minibatches, in order (views, no copies)."""
@@ -46,15 +47,15 @@ class ReplayBatch(NamedTuple):
     def minibatch(self, k: int, n: int) -> ReplayBatch:
         """The k-th of ``n`` equal minibatches (views)."""
         size = len(self.actions) // n
-        return ReplayBatch(*(x[k * size:(k + 1) * size] for x in self))
+        return ReplayBatch(*(None if x is None else x[k * size:(k + 1) * size] for x in self))
 
 
 def bytes_needed(capacity: int, obs_shape: tuple[int, ...], obs_dtype, frame_stack: int = 1,
-                 prioritized: bool = False) -> int:
+                 prioritized: bool = False, aux_dim: int = 0) -> int:
     """Bytes the memory allocates for ``capacity`` transitions (checked before allocating)."""
     frame_shape = obs_shape[1:] if frame_stack > 1 else obs_shape
     frame = int(np.prod(frame_shape)) * np.dtype(obs_dtype).itemsize
-    per_slot = frame + 8 + 4 + 4 + 8 + (32 if prioritized else 0)  # action, reward, flags, t, tree
+    per_slot = frame + 8 + 4 + 4 + 8 + (32 if prioritized else 0) + 4 * aux_dim  # action, reward, flags, t, tree, aux
     return capacity * per_slot
 
 
@@ -64,7 +65,8 @@ class ReplayMemory:
     def __init__(self, capacity: int, obs_shape: tuple[int, ...], obs_dtype, *, n_envs: int = 1,
                  frame_stack: int = 1, n_step: int = 1, gamma: float = 0.99,
                  prioritized: bool = False, alpha: float = 0.6, seed: int = 0,
-                 augment: Callable[[np.ndarray, np.random.Generator], np.ndarray] | None = None) -> None:
+                 augment: Callable[[np.ndarray, np.random.Generator], np.ndarray] | None = None,
+                 aux_dim: int = 0) -> None:
         if frame_stack > 1 and (len(obs_shape) < 2 or obs_shape[0] != frame_stack):
             raise ConfigError(f"frame_stack = {frame_stack} but observations have shape {obs_shape}; "
                              "allowed: the stack axis first, (frame_stack, H, W)")
@@ -78,7 +80,7 @@ class ReplayMemory:
             raise ConfigError(f"agent.buffer_size = {capacity} is too small for {n_envs} env(s), "
                              f"n_step = {n_step}, frame_stack = {frame_stack}; allowed: > "
                              f"{(n_step + frame_stack) * n_envs}")
-        need = bytes_needed(self.cap * n_envs, self.obs_shape, obs_dtype, frame_stack, prioritized)
+        need = bytes_needed(self.cap * n_envs, self.obs_shape, obs_dtype, frame_stack, prioritized, aux_dim)
         available = psutil.virtual_memory().available
         if need > 0.9 * available:
             raise ConfigError(f"agent.buffer_size: replay memory of {capacity:,} transitions needs {need / 2**30:.2f} GiB "
@@ -94,6 +96,8 @@ class ReplayMemory:
         self.is_transition = np.zeros(shape, dtype=bool)  # False for final-state slots
         self.sampleable = np.zeros(shape, dtype=bool)
         self.t = np.zeros(shape, dtype=np.int64)  # step within the episode
+        self.aux = np.zeros(shape + (aux_dim,), dtype=np.float32)  # a target per state (aux_state.py)
+        self.aux_dim = aux_dim
         self.pos = np.zeros(n_envs, dtype=np.int64)  # next slot to write, per column
         self.written = np.zeros(n_envs, dtype=np.int64)  # slots ever written, per column
         self.ep_t = np.zeros(n_envs, dtype=np.int64)
@@ -111,16 +115,22 @@ class ReplayMemory:
 
     # --- writing ------------------------------------------------------------------------
     def add(self, obs: np.ndarray, actions: np.ndarray, rewards: np.ndarray, next_obs: np.ndarray,
-            terminated: np.ndarray, truncated: np.ndarray) -> None:
+            terminated: np.ndarray, truncated: np.ndarray, aux: np.ndarray | None = None) -> None:
         """Store one step of every env: arrays with a leading ``n_envs`` axis.
 
         ``next_obs`` must be the *final* observation for envs whose episode ended (with
         Gymnasium's vector envs in SAME_STEP autoreset mode: ``infos["final_obs"]``).
+        ``aux``: (n_envs, aux_dim), a target that belongs to ``obs`` (memories with ``aux_dim``).
         """
         terminated = np.asarray(terminated, dtype=bool)
         end = terminated | np.asarray(truncated, dtype=bool)
         frames, next_frames = self._newest(obs), self._newest(next_obs)
+        if self.aux_dim and (aux is None or np.shape(aux) != (self.n_envs, self.aux_dim)):
+            raise ValueError(f"this memory stores an aux target of {self.aux_dim} per state; add() got "
+                             f"{None if aux is None else np.shape(aux)}; allowed: aux of shape ({self.n_envs}, {self.aux_dim})")
         for c in range(self.n_envs):
+            if self.aux_dim:
+                self.aux[self.pos[c], c] = aux[c]
             self._write(c, frames[c], actions[c], rewards[c], terminated[c], end[c], True)
             self.ep_t[c] += 1
             if end[c]:  # the final state's slot, then the next episode starts at t = 0
@@ -227,6 +237,7 @@ class ReplayMemory:
             discounts=(self.gamma ** m).astype(np.float32),
             weights=weights,
             indices=rows * self.n_envs + cols,
+            aux=self.aux[rows, cols] if self.aux_dim else None,
         )
 
     def update_priorities(self, indices: np.ndarray, td_errors: np.ndarray, eps: float = 1e-6) -> None:
@@ -245,6 +256,8 @@ class ReplayMemory:
 
     def state_dict(self) -> dict:
         state = {name: getattr(self, name) for name in self._ARRAYS}
+        if self.aux_dim:
+            state["aux"] = self.aux
         state["max_priority"] = self.max_priority
         state["rng"] = self.rng.bit_generator.state  # the sampling stream: a resume draws the same minibatches
         if self.tree is not None:
@@ -254,6 +267,8 @@ class ReplayMemory:
     def load_state_dict(self, state: dict) -> None:
         for name in self._ARRAYS:
             getattr(self, name)[...] = state[name]
+        if self.aux_dim:
+            self.aux[...] = state["aux"]
         self.max_priority = float(state["max_priority"])
         if "rng" in state:
             self.rng.bit_generator.state = state["rng"]

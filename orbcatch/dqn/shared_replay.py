@@ -58,7 +58,8 @@ def split_decision(cfg: DictConfig, device: str = "cpu", cores: int | None = Non
     for ok, why in ((not multirun, "a sweep's job"), (str(device).startswith("cpu"), f"device {device}"),
                     (cores >= 2, f"{cores} core(s) for this process"), (pixels, "not a pixel run"),
                     (int(cfg.total_steps) >= AUTO_MIN_STEPS, f"total_steps < {AUTO_MIN_STEPS:,}"),
-                    (not a.get("prioritized", False), "prioritized replay")):
+                    (not a.get("prioritized", False), "prioritized replay"),
+                    (not a.get("aux_state_weight", 0), "the auxiliary state loss")):
         if not ok:
             return False, f"agent.actor_learner=auto: off ({why})"
     return True, f"agent.actor_learner=auto: on ({cores} cores, a single pixel run on the CPU; false: bit-identical reruns)"

@@ -236,6 +236,18 @@ class OrbCatchEnv(gym.Env):
             return None
         return frame
 
+    @property
+    def state_size(self) -> int:
+        """The length of ``state_vector()`` (and of the ``obs_type="state"`` observation)."""
+        return BASKET_FEATURES + ORB_FEATURES * self.state_slots
+
+    def state_vector(self) -> np.ndarray:
+        """The ``obs_type="state"`` observation of the current step, whatever ``obs_type`` is:
+        the target of the pixel agent's auxiliary state prediction (``orbcatch/dqn/aux_state.py``)."""
+        if self.world is None:
+            raise RuntimeError("OrbCatchEnv.state_vector() called before reset()")
+        return self._state_vector()
+
     def close(self):
         if self._window is not None:
             from orbcatch.envs.window import close_window

@@ -184,6 +184,8 @@ class RunContext:
         """Scalars, and (experiment/debug.py) histograms and the frame stack of the replay sample ``obs``."""
         self.logger.scalars({"losses/td_loss": out["td_loss"], "losses/q_values": out["q_values"],
                              "losses/grad_norm": out["grad_norm"], "losses/target_lag": agent.target_lag()}, step)
+        if "aux_loss" in out:  # the auxiliary state loss (dqn/aux_state.py)
+            self.logger.scalar("losses/aux_state_loss", out["aux_loss"], step)
         self.logger.scalar("charts/SPS", self.sps, step)
         if self.debug is None:
             self.debug = DebugLogger(self.logger, self.dir, self.cfg.total_steps // 10, self.cfg.total_steps // 50)
