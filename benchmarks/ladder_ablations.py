@@ -265,3 +265,23 @@ def level5_diag_table(out: Path, base: dict[str, Any]) -> list[str]:
         lines.append(f"| {label} | {len(runs)} | {finals} | {', '.join(f'{m:.1f}' for m in late)} "
                      f"| {rnd:.1f} | {exp:.1f} | {fraction:.2f} |")
     return lines
+
+
+def aux_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 2 from pixels, 100k steps: the preset against the preset with the auxiliary state loss
+    (group aux), every 20k steps, and each run's mean of its evaluations from 60k on.  The preset's
+    rows are the first 100k steps of its 200k runs (the same seed and schedule: the 100k runs,
+    evaluation for evaluation, whose own run directories are gone)."""
+    marks = (20_000, 40_000, 60_000, 80_000, 100_000)
+    head = _header("level 2, pixels, 100k steps", marks)
+    lines = [head[0] + " mean at 60k-100k |", head[1] + "---|"]
+    named = {j.name: j for j in jobs()}
+    for name, label in (("pix84_level2_b128shift_long", "the preset (DrQ's pairing; its 200k runs' first 100k)"),
+                        ("pix84_level2_aux1", "with the auxiliary state loss: `agent.aux_state_weight=1.0`")):
+        for r, stopped in finished_or_stopped(named[name], out):
+            history = [h for h in r["history"] if h["step"] <= 100_000]
+            cut = {**r, "history": history, "catch_rate": history[-1]["catch_rate"]}
+            late = late_mean(cut, 60_000)
+            lines.append(f"{_score_row(label + stopped, cut, marks)} {'' if late is None else f'{late:.1f}'} |")
+    lines.append(baseline_row(base, "level2", len(marks) + 2))
+    return lines

@@ -482,3 +482,24 @@ def test_a_200k_run_stopped_early_is_read_from_its_tensorboard_events_and_says_w
     lines = drq_long_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
     assert lines[2] == "| 200k (stopped after 120k) | 2 | 2.0 | 6.0 | 8.5 |  |  |  |  | 8.5 (120k) | 75% |"
     assert len(lines) == 4
+
+
+def test_the_aux_table_cuts_the_200k_preset_runs_at_100k_beside_the_aux_runs(tmp_path):
+    """benchmarks/ladder_ablations.aux_table: the preset's 200k run read up to 100k only (best,
+    catch rate and the 60k-100k mean from those evaluations), beside the aux run of the same seed."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_ablations import aux_table
+
+    def write(name, seed, scores):
+        history = [{"step": 10_000 * (i + 1), "return_mean": s, "catch_rate": s / 100} for i, s in enumerate(scores)]
+        (tmp_path / f"{name}_s{seed}").mkdir()
+        (tmp_path / f"{name}_s{seed}" / "eval.json").write_text(json.dumps(
+            {"history": history, "catch_rate": history[-1]["catch_rate"], "return_mean": scores[-1]}))
+
+    write("pix84_level2_b128shift_long", 0, [float(i) for i in range(20)])  # 0 ... 19, 9 at 100k
+    write("pix84_level2_aux1", 0, [2.0 * i for i in range(10)])
+    lines = aux_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
+    assert lines[2].endswith("| 0 | 1.0 | 3.0 | 5.0 | 7.0 | 9.0 | 9.0 (100k) | 9% | 7.0 |")  # mean of 5..9
+    assert lines[3].endswith("| 0 | 2.0 | 6.0 | 10.0 | 14.0 | 18.0 | 18.0 (100k) | 18% | 14.0 |")
+    assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
+    assert all(line.count("|") == lines[0].count("|") for line in lines)
