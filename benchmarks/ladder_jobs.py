@@ -181,6 +181,8 @@ def jobs() -> list[Job]:
     # predicts the state vector from the torso's features (orbcatch/dqn/aux_state.py), lambda = 1
     out.append(Job("pix84_level2_aux1", "aux", "level2", ("experiment=level2", "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 1"))
+    out.append(Job("pix84_level3_aux1", "aux", "level3", ("experiment=level3", "agent.aux_state_weight=1.0"),
+                   seeds=(0, 1, 2), note="the level-3 preset with the auxiliary state loss, lambda 1"))
     out.append(Job("pix84_level3_b128shift", "pixels", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))

@@ -1,7 +1,10 @@
 # @package _global_
 # Hyperparameter search for DQN with Optuna (TPE), maximising the final evaluation score that
 # train.py returns.  The study lives in an sqlite file, so running the same command again
-# continues it (load_if_exists).  Default: CartPole-v1, 20 trials, 2 in parallel.
+# continues it (load_if_exists).  Default: CartPole-v1, 20 trials, 2 in parallel.  Expected run
+# time on a 2-core CPU: ~10-15 min, estimated (not run in full): a 50k-step CartPole run of the
+# preset takes 46 s of one core alone (docs/benchmark.md, "dqn (ours)"; more with a neighbour
+# and with batches of 128), times 10 rounds of 2 trials.
 #   python train.py -m +sweep=optuna_dqn
 #   python train.py -m +sweep=optuna_dqn env=level1 hydra.sweeper.study_name=dqn_level1
 defaults:

@@ -1,5 +1,6 @@
 # @package _global_
-# A 2x2 grid in seconds, for the tests and for trying a launcher:
+# A 2x2 grid in seconds (4 CartPole jobs of 300 steps: 29 s on a 2-core CPU with both cores busy
+# training), for the tests and for trying a launcher:
 #   python train.py -m +sweep=tiny hydra/launcher=submitit_local
 defaults:
   - override /experiment: tiny
