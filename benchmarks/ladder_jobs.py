@@ -76,7 +76,7 @@ def jobs() -> list[Job]:
         budget = [f"total_steps={steps}"] if steps else []
         if row not in ("level2", "level3", "level4"):  # their pixel rows: the 84x84 presets' runs, below
             group = "pix50k" if row == "level1" else "pixels"  # level 1's row: the main job's 100k, below
-            out.append(Job(f"pix_{row}", group, row, (*base, *budget), seeds=(0, 1, 2) if row == "level1" else (0,)))
+            out.append(Job(f"pix_{row}", group, row, (*base, *budget), seeds=(0, 1, 2)))
         out.append(Job(f"state_{row}", "state", row, (*base, *STATE, *EPS_BEFORE, "reward=potential", "total_steps=20000",
                                                       "agent.learning_starts=1000", "eval.every_steps=10000"),
                        seeds=(0, 1, 2)))
