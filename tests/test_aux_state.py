@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
+from test_resume import same_tensors, stopped_then_resumed
 
 from orbcatch.config.build import env_factory
 from orbcatch.dqn.agent import DQNAgent
@@ -17,6 +18,8 @@ from orbcatch.dqn.replay import ReplayBatch, ReplayMemory
 from orbcatch.envs.orb_catch import OrbCatchEnv
 from orbcatch.errors import ConfigError
 from orbcatch.experiment.checkpoint import load_checkpoint
+from orbcatch.registry import load_agent
+from orbcatch.tools.sanity import run_sanity
 from orbcatch.training import train
 
 TINY = ["experiment=level2", "agent.aux_state_weight=1.0", "total_steps=240", "agent.learning_starts=100",
@@ -38,20 +41,52 @@ def test_state_vector_of_a_pixel_env_is_the_state_envs_observation():
 
 
 def test_the_stored_target_is_the_state_of_its_own_frame(tmp_path, compose_cfg):
-    """A real run; then episode 1 is replayed from its seed with the stored actions: every stored
-    x(s_t) equals the env's state before action t (an off-by-one would fail from t = 1)."""
-    cfg = compose_cfg(TINY, tmp_path / "run")
+    """A real run with two envs; then each column's first episode, and column 0's second (the env's
+    own autoreset, no seed), is replayed with the stored actions: every stored x(s_t) equals the
+    env's state before action t (an off-by-one fails from t = 0).  The checkpoint loads back."""
+    cfg = compose_cfg([*TINY, "num_envs=2", "total_steps=400"], tmp_path / "run")
     train(cfg)
-    memory = load_checkpoint(tmp_path / "run")["memory"]
-    aux, actions, is_transition, t = (memory[k][:, 0] for k in ("aux", "actions", "is_transition", "t"))
-    env = env_factory(cfg)()
-    env.reset(seed=int(cfg.seed))
-    first_end = int(np.flatnonzero(~is_transition)[0])  # the final-state slot of episode 1
-    assert first_end > 10 and list(t[:first_end]) == list(range(first_end))
-    for i in range(first_end):
-        np.testing.assert_allclose(aux[i], env.unwrapped.state_vector(), atol=0, rtol=0)
-        env.step(int(actions[i]))
-    assert np.abs(aux[:first_end]).sum() > 0  # a real state, not zeros
+    state = load_checkpoint(tmp_path / "run")
+    memory, checked = state["memory"], 0
+    for col, episodes in ((0, 2), (1, 1)):
+        aux, actions, is_transition = (memory[k][:, col] for k in ("aux", "actions", "is_transition"))
+        env = env_factory(cfg)()
+        env.reset(seed=int(cfg.seed) + col)  # SyncVectorEnv seeds env i with seed + i
+        ends = np.flatnonzero(~is_transition)[:episodes]  # the final-state slots
+        assert len(ends) == episodes and ends[0] > 10
+        start = 0
+        for end in ends:
+            for i in range(start, end):
+                np.testing.assert_array_equal(aux[i], env.unwrapped.state_vector())
+                checked += 1
+                _, _, terminated, truncated, _ = env.step(int(actions[i]))
+            assert terminated or truncated
+            env.reset()
+            start = end + 1
+        assert np.abs(aux[: ends[0]]).sum() > 0  # a real state, not zeros
+    assert checked > 60
+    agent, _ = load_agent(state, torch.device("cpu"))  # evaluate.py's path
+    assert isinstance(agent, AuxStateDQNAgent) and agent.predict_state(memory["frames"][:4, 0][None]).shape == (1, 40)
+
+
+def test_a_stopped_and_resumed_aux_run_is_bit_identical_to_the_straight_run(tmp_path, monkeypatch, compose_cfg):
+    """SIGTERM mid-run, then resume=: the aux head, theta and the stored targets equal the straight run's."""
+    runs = [*TINY, "total_steps=400", "checkpoint.every_steps=200"]
+    train(compose_cfg(runs, tmp_path / "straight"))
+    stopped_then_resumed(monkeypatch, compose_cfg, [*runs, "total_steps=400"], tmp_path / "resumed", kill_at=250)
+    a, b = (load_checkpoint(tmp_path / name) for name in ("straight", "resumed"))
+    for key in ("q_network", "aux_head"):
+        same_tensors(a["agent"][key], b["agent"][key])
+    np.testing.assert_array_equal(a["memory"]["aux"], b["memory"]["aux"])
+    assert a["agent"]["updates"] == b["agent"]["updates"] > 0
+
+
+def test_sanity_runs_its_checks_on_an_aux_config(compose_cfg):
+    """The sanity tool's replay sample carries x(s), so the aux agent's update runs and learns."""
+    cfg = compose_cfg([*TINY, "agent.target_update_interval=50"])
+    results = {r.name: r.status for r in run_sanity(cfg, episodes=1, report=lambda line: None)}
+    assert {k: v for k, v in results.items() if v != "INFO"} == {
+        "config": "PASS", "plugins": "PASS", "overfit_batch": "PASS", "loss_decreases": "PASS", "target_network": "PASS"}
 
 
 def test_the_run_logs_the_aux_loss_and_refuses_what_it_cannot_combine(tmp_path, compose_cfg):
@@ -63,7 +98,9 @@ def test_the_run_logs_the_aux_loss_and_refuses_what_it_cannot_combine(tmp_path, 
     values = [e.value for e in ea.Scalars("losses/aux_state_loss")]
     assert values and all(np.isfinite(values)) and values[-1] > 0
     for extra, named in (("agent.actor_learner=true", "agent.actor_learner"), ("agent.impl=fast", "agent.impl"),
-                         ("env.kwargs.obs_type=state", "obs_type"), ("agent.aux_state_weight=-1", "agent.aux_state_weight")):
+                         ("env.kwargs.obs_type=state", "obs_type"), ("agent.aux_state_weight=-1", "agent.aux_state_weight"),
+                         ("agent.aux_state_weight=true", "agent.aux_state_weight"),
+                         ("agent.aux_state_weight=inf", "agent.aux_state_weight"), ("model=mlp", "conv torso")):
         with pytest.raises(ConfigError, match=named) as err:
             train(compose_cfg([*TINY, extra], tmp_path / "bad"))
         assert "allowed" in str(err.value) and "\n" not in str(err.value)

@@ -182,8 +182,9 @@ class DQNAgent:
     def load_state_dict(self, state: dict[str, Any]) -> None:
         saved = state.get("impl", "fast")
         if saved != type(self).impl:
+            allowed = "agent.aux_state_weight > 0" if saved == "aux_state" else f"agent.impl={saved}"
             raise ConfigError(f"the checkpoint's optimiser state is the {saved!r} update's, this agent is "
-                             f"{type(self).impl!r}; allowed: agent.impl={saved} to resume it")
+                             f"{type(self).impl!r}; allowed: {allowed} to resume it")
         self.q_network.load_state_dict(state["q_network"])
         self.target_network.load_state_dict(state["target_network"])
         self.optimizer.load_state_dict(state["optimizer"])

@@ -2,19 +2,28 @@
 
 The state-vector agent learns levels 2-4 that the pixel agent does not (docs/ladder.md): the
 information is in the state, and the pixel network learns too little of it from the TD error
-alone.  Lample & Chaplot (2017, "Playing FPS games with deep reinforcement learning") gave their
-Doom DQN a second head that predicts game features (enemy in view, ...) from the conv features,
-trained with the TD loss; Jaderberg et al. (2017, UNREAL) add auxiliary tasks to the same end.
-Here the second head is one linear map g from the torso's features phi(s) to the state vector
-x(s) that ``obs_type="state"`` would have observed (``OrbCatchEnv.state_vector``), and
+alone.  Lample & Chaplot (2017, "Playing FPS games with deep reinforcement learning") trained
+their Doom DRQN with a second head that predicts game features (an enemy in view, ...) from the
+conv features; Jaderberg et al. (2017, UNREAL) and Mirowski et al. (2017, depth prediction) add
+auxiliary tasks to shape the representation the same way.  Here the second head is one linear
+map g from the torso's features phi(s) to the state vector x(s) that ``obs_type="state"`` would
+have observed (``OrbCatchEnv.state_vector``), and
 
     L(theta, g) = L_TD(theta) + lambda * mean_i || g(phi(s_i)) - x(s_i) ||^2       (loss)
 
-with ``lambda = agent.aux_state_weight`` (the squared error summed over the state's d entries,
-so that lambda = 1 gives the aux term a per-sample gradient of the TD term's size early on).  The Q-head, the targets and
-acting are the textbook DQN's (``agent.py``); only training sees x(s), so the trained agent still
-plays from pixels alone.  The targets are the env's true state, read with the frame and stored
-beside it in the replay memory (``ReplayMemory(aux_dim=d)``).
+with ``lambda = agent.aux_state_weight`` and the squared error summed over the state's d
+entries (on level 2 with lambda = 1 the aux term is the larger one: 1.46 against a TD loss of
+0.17 at 2.4k steps, 0.50 against 0.28 at 43k).  The Q-head, the targets and acting are the
+textbook DQN's (``agent.py``); only training sees x(s), so the trained agent still plays from
+pixels alone.  The targets are the env's true state, read with the frame and stored beside it in
+the replay memory (``ReplayMemory(aux_dim=d)``).  Three choices to know:
+
+* with random shifts (DrQ, ``agent.augment=random_shift``) the frame is shifted and its target is
+  not: the head is asked for absolute positions from a frame moved by up to 4 pixels (about 0.1
+  of the [-1, 1] range per coordinate on an 84-pixel frame);
+* one gradient-norm clip covers theta and g together (``max_grad_norm``), so ``losses/grad_norm``
+  is not comparable with a run without the aux loss;
+* prioritized replay's importance weights scale the TD term only; priorities are TD errors.
 """
 
 from __future__ import annotations
@@ -43,10 +52,13 @@ class AuxStateDQNAgent(DQNAgent):
                               f"{type(q_network).__name__}; allowed: model=small_cnn or nature_cnn")
         n_features = q_network.head.fc.in_features if not q_network.head.dueling else \
             q_network.head.value[0].in_features
-        self.aux_head = nn.Linear(n_features, aux_dim)  # g; built before the optimiser sees it
+        if aux_dim < 1:
+            raise ConfigError(f"the auxiliary state head needs the state's length, got aux_dim = {aux_dim}; "
+                              "allowed: an integer >= 1 (OrbCatchEnv.state_size)")
+        # g, on the agent's device before the optimiser (built in DQNAgent.__init__) sees it
+        self.aux_head = nn.Linear(n_features, aux_dim, device=torch.device(kwargs.get("device", "cpu")))
         self.aux_weight = float(aux_weight)
         super().__init__(q_network, n_actions, **kwargs)
-        self.aux_head.to(self.device)
 
     def build_optimizer(self) -> torch.optim.Optimizer:
         return make_optimizer([*self.q_network.parameters(), *self.aux_head.parameters()],
@@ -91,6 +103,9 @@ class AuxStateDQNAgent(DQNAgent):
         return {**super().state_dict(), "aux_head": self.aux_head.state_dict()}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
+        if state.get("impl") != self.impl:
+            raise ConfigError(f"the checkpoint's agent is the {state.get('impl', 'fast')!r} update's, without the "
+                              "auxiliary state head; allowed: agent.aux_state_weight=0 to load it")
         super().load_state_dict(state)
         self.aux_head.load_state_dict(state["aux_head"])
 

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import math
+
 import gymnasium as gym
 import torch
 from hydra.utils import get_object
 from omegaconf import DictConfig, OmegaConf
 
-from orbcatch.config.build import q_network
+from orbcatch.config.build import env_factory, q_network
 from orbcatch.config.checks import require
 from orbcatch.dqn.agent import LOSSES, OPTIMIZERS, DQNAgent
 from orbcatch.dqn.augment import AUGMENTS, make_augment
@@ -53,13 +55,28 @@ def aux_weight(cfg: DictConfig) -> float:
     return float(cfg.agent.get("aux_state_weight", 0.0) or 0.0)
 
 
+def aux_state_size(cfg: DictConfig) -> int:
+    """d, the length of the state vector x(s) the auxiliary head predicts (0 with the loss off)."""
+    if not aux_weight(cfg):
+        return 0
+    env = env_factory(cfg)()
+    try:
+        return int(env.unwrapped.state_size)
+    finally:
+        env.close()
+
+
 def check_aux_state(cfg: DictConfig) -> None:
     """The auxiliary state loss's key and what it cannot be combined with, one line each."""
     a, weight = cfg.agent, cfg.agent.get("aux_state_weight", 0.0)
-    require(weight is None or (isinstance(weight, (int, float)) and weight >= 0), "agent.aux_state_weight",
-            weight, "a number >= 0 (0: off)")
+    number = isinstance(weight, (int, float)) and not isinstance(weight, bool) and math.isfinite(weight)
+    require(weight is None or (number and weight >= 0), "agent.aux_state_weight", weight, "a finite number >= 0 (0: off)")
     if not aux_weight(cfg):
         return
+    model = str(cfg.model.get("_target_", ""))
+    if model.endswith(".mlp"):
+        raise ConfigError(f"agent.aux_state_weight = {weight} needs a conv torso, model is {model}; allowed: "
+                          "model=small_cnn, nature_cnn, dueling_small_cnn or dueling_nature_cnn")
     obs_type = OmegaConf.select(cfg, "env.kwargs.obs_type")
     if cfg.env.get("family") != "orbcatch" or obs_type != "pixels":
         raise ConfigError(f"agent.aux_state_weight = {weight} needs OrbCatch from pixels (its state vector is "
@@ -90,8 +107,7 @@ def agent_class(cfg: DictConfig) -> type[DQNAgent]:
     return cls
 
 
-def dqn_agent(cfg: DictConfig, obs_shape: tuple[int, ...], n_actions: int, device: torch.device,
-              aux_dim: int = 0) -> DQNAgent:
+def dqn_agent(cfg: DictConfig, obs_shape: tuple[int, ...], n_actions: int, device: torch.device) -> DQNAgent:
     """The configured agent: the textbook ``DQNAgent`` (or a subclass), or its speed path
     ``FastDQNAgent`` where that is the same computation (``agent.impl``, dqn/fast.py); with
     ``agent.aux_state_weight > 0`` the DQN with the auxiliary state loss (dqn/aux_state.py)."""
@@ -99,12 +115,12 @@ def dqn_agent(cfg: DictConfig, obs_shape: tuple[int, ...], n_actions: int, devic
     kwargs = dict(lr=a.lr, gamma=a.gamma, loss=a.loss, optimizer=a.optimizer, max_grad_norm=a.max_grad_norm,
                   double_dqn=a.double_dqn, tau=a.tau, adam_eps=a.adam_eps, device=device, seed=cfg.seed)
     if aux_weight(cfg):
-        return AuxStateDQNAgent(net, n_actions, aux_dim=aux_dim, aux_weight=aux_weight(cfg), **kwargs)
+        return AuxStateDQNAgent(net, n_actions, aux_dim=aux_state_size(cfg), aux_weight=aux_weight(cfg), **kwargs)
     cls = select_impl(a.get("impl", "auto"), agent_class(cfg), net)
     return cls(net, n_actions, **kwargs)
 
 
-def replay_memory(cfg: DictConfig, obs_space: gym.spaces.Box, num_envs: int, aux_dim: int = 0) -> ReplayMemory:
+def replay_memory(cfg: DictConfig, obs_space: gym.spaces.Box, num_envs: int) -> ReplayMemory:
     a, stack = cfg.agent, int(cfg.preprocess.get("frame_stack", 1)) if "preprocess" in cfg else 1
     # frame de-duplication needs the stack as it is; a student's wrapper that reshapes it
     # (an extra channel, say) gets whole observations stored instead
@@ -113,4 +129,4 @@ def replay_memory(cfg: DictConfig, obs_space: gym.spaces.Box, num_envs: int, aux
                         frame_stack=stack if is_stacked else 1, n_step=a.n_step, gamma=a.gamma,
                         prioritized=a.prioritized, alpha=a.per_alpha, seed=cfg.seed,
                         augment=make_augment(a.get("augment"), a.get("augment_pad", 4), tuple(obs_space.shape)),
-                        aux_dim=aux_dim)
+                        aux_dim=aux_state_size(cfg))

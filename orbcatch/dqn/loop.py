@@ -19,7 +19,7 @@ from omegaconf import OmegaConf
 from orbcatch.config.build import vector_env
 from orbcatch.dqn.actor_learner import train_actor_learner
 from orbcatch.dqn.aux_state import state_targets
-from orbcatch.dqn.build import aux_weight, dqn_agent, replay_memory
+from orbcatch.dqn.build import dqn_agent, replay_memory
 from orbcatch.dqn.shared_replay import split_decision
 from orbcatch.experiment.context import RunContext, TrainingDiverged
 from orbcatch.plugins import linear_schedule
@@ -40,11 +40,11 @@ def train_dqn(ctx: RunContext) -> dict[str, Any]:
     a, n_envs, total_steps = SimpleNamespace(**OmegaConf.to_container(cfg.agent, resolve=True)), cfg.num_envs, cfg.total_steps
     envs, env_version = vector_env(ctx.env_factory, n_envs), ctx.env_version
     obs_space, n_actions = envs.single_observation_space, int(envs.single_action_space.n)
-    aux_dim = envs.get_attr("state_size")[0] if aux_weight(cfg) else 0  # the auxiliary state loss's x(s)
-    agent = dqn_agent(cfg, obs_space.shape, n_actions, ctx.device, aux_dim)
+    agent = dqn_agent(cfg, obs_space.shape, n_actions, ctx.device)
     explore = build_exploration(cfg)  # None: the agent's own epsilon-greedy
     check_plugins(cfg, ctx.env_factory, agent.q_network, explore, n_actions)
-    memory = replay_memory(cfg, obs_space, n_envs, aux_dim)
+    memory = replay_memory(cfg, obs_space, n_envs)
+    aux_dim = memory.aux_dim  # > 0: the auxiliary state loss's x(s) is stored with each obs (dqn/aux_state.py)
     ctx.log_start(agent.q_network, memory)
     global_step = ctx.restore(agent, memory)
     obs = ctx.restore_envs(envs, envs.reset(seed=cfg.seed + global_step)[0])  # mid-episode, where saved
@@ -100,5 +100,6 @@ def train_dqn(ctx: RunContext) -> dict[str, Any]:
             envs.close()
             envs, env_version = vector_env(ctx.env_factory, n_envs), ctx.env_version
             obs, _ = envs.reset(seed=cfg.seed + global_step)
+            aux = state_targets(envs) if aux_dim else None
     envs.close()
     return ctx.finish(agent, global_step, memory, loop={"next_update": next_update, "next_sync": next_sync})

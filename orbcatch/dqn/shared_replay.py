@@ -148,6 +148,8 @@ class SharedReplayMemory(ReplayMemory):
         """The same memory (its settings and contents), its arrays moved into a shared segment."""
         if memory.tree is not None:
             raise ValueError("a prioritized memory cannot be shared (check_actor_learner refuses it)")
+        if memory.aux_dim:
+            raise ValueError("a memory with aux targets cannot be shared (check_aux_state refuses the split)")
         shared = cls.__new__(cls)
         shared.__dict__.update(memory.__dict__)
         own = {name: getattr(memory, name) for name in ReplayMemory._ARRAYS}

@@ -60,10 +60,11 @@ def collect(cfg: DictConfig, factory, steps: int):
     memory = replay_memory(small, env.observation_space, 1)
     obs, _ = env.reset(seed=cfg.seed)
     for _ in range(steps):
+        aux = env.unwrapped.state_vector()[None] if memory.aux_dim else None  # x(s), dqn/aux_state.py
         action = int(rng.integers(env.action_space.n))
         next_obs, reward, terminated, truncated, _ = env.step(action)
         memory.add(obs[None], np.array([action]), np.array([reward], np.float32), next_obs[None],
-                   np.array([terminated]), np.array([truncated]))
+                   np.array([terminated]), np.array([truncated]), aux)
         obs = env.reset()[0] if terminated or truncated else next_obs
     env.close()
     return memory, env.observation_space, int(env.action_space.n)
