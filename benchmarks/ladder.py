@@ -155,8 +155,8 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> list[str]:
                 h = r["history"]
                 ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], style, ms=3, color=colour,
                         label=f"DQN from {group}" if i == 0 else None)
-        extra = [j for j in jobs() if j.row == row and (j.group == "drq_wide" or
-                                                         (j.group == "reward" and j.name.startswith("rew_pix")))]
+        extra = [j for j in jobs() if j.row == row and (j.group in ("drq_wide", "aux") or j.name.endswith("b128shift_long")
+                                                         or (j.group == "reward" and j.name.startswith("rew_pix")))]
         for job, colour in zip(extra, ("C2", "C3", "C4", "C5"), strict=False):
             for i, r in enumerate(finished(job, out)):
                 h = r["history"]

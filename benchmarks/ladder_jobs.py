@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -37,7 +37,10 @@ LEVEL2_64 = ("preprocess=gray64_stack4", *EPS_BEFORE, *BEFORE_DRQ)  # level 2's 
 # 84x84 frames, the game score, epsilon over the first 40k of 100k steps, random shifts with batches of 128
 RECIPE3 = ("preprocess=gray84_stack4", "reward=sparse", "total_steps=100000", "agent.exploration_fraction=0.4",
            "agent.batch_size=128", "agent.augment=random_shift")
-STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4", *BEFORE_DRQ]
+STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4", *BEFORE_DRQ,
+         "agent.aux_state_weight=0.0"]  # the aux loss predicts the state from frames: none here
+# jobs on level 2 run before its preset took the auxiliary state loss (2026-12-24) pin it off
+NO_AUX = "agent.aux_state_weight=0.0"
 ARENA2X = ["experiment=arena2x"]
 LEVEL5 = "kwargs.level={base: 5}"  # evaluate.py env_set: a curriculum checkpoint on level 5
 
@@ -224,11 +227,19 @@ def jobs() -> list[Job]:
                                 "level 4's orbs (3, every 12 steps)")):
         out.append(Job(f"diag5_{name}", "level5diag", "level5", (*state5, *change), seeds=(0, 1),
                        note=note, extra={"change": " ".join(change)}))
+    out = [_pin_aux(j) for j in out]
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),
                    note="level 5 only"))
     return out
+
+
+def _pin_aux(job: Job) -> Job:
+    """A level-2 job that does not set the auxiliary state loss runs without it (NO_AUX)."""
+    if "experiment=level2" not in job.overrides or any(o.startswith("agent.aux_state_weight=") for o in job.overrides):
+        return job
+    return replace(job, overrides=(*job.overrides, NO_AUX))
 
 
 def load(path: Path) -> dict[str, Any] | None:
