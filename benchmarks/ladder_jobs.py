@@ -171,7 +171,7 @@ def jobs() -> list[Job]:
                    seeds=(0, 1, 2), note="the level-2 preset with batches of 128"))
     # DrQ's answer to more replay from pixels (Kostrikov et al. 2021): random shifts of the sampled
     # frames.  3 seeds ahead of the 84x84 preset's 3, it became the preset: level 2's pixel row
-    out.append(Job("pix84_level2_b128shift", "pixels", "level2",
+    out.append(Job("pix84_level2_b128shift", "drq", "level2",
                    ("experiment=level2", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="batches of 128 with random-shift augmentation"))
     # 3 seeds ahead of pix84_level3's 3: the level-3 preset since, level 3's pixel row
@@ -181,8 +181,9 @@ def jobs() -> list[Job]:
                    ("experiment=level2", "total_steps=200000", "agent.exploration_fraction=0.2"), seeds=(0, 1, 2),
                    note="the level-2 preset (DrQ's pairing) to 200k steps"))
     # the state vector learns level 2 where pixels do not: the preset with an auxiliary head that
-    # predicts the state vector from the torso's features (orbcatch/dqn/aux_state.py), lambda = 1
-    out.append(Job("pix84_level2_aux1", "aux", "level2", ("experiment=level2", "agent.aux_state_weight=1.0"),
+    # predicts the state vector from the torso's features (orbcatch/dqn/aux_state.py), lambda = 1.
+    # 3 seeds ahead of pix84_level2_b128shift's 3: the level-2 preset since, level 2's pixel row
+    out.append(Job("pix84_level2_aux1", "pixels", "level2", ("experiment=level2", "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 1"))
     out.append(Job("pix84_level3_aux1", "aux", "level3", ("experiment=level3", "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-3 preset with the auxiliary state loss, lambda 1"))

@@ -5,6 +5,9 @@ are refused in one line before any work."""
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 import torch
@@ -22,6 +25,7 @@ from orbcatch.registry import load_agent
 from orbcatch.tools.sanity import run_sanity
 from orbcatch.training import train
 
+ROOT = Path(__file__).resolve().parents[1]
 TINY = ["experiment=level2", "agent.aux_state_weight=1.0", "total_steps=240", "agent.learning_starts=100",
         "agent.batch_size=16", "agent.buffer_size=2000", "preprocess.resize=[36,36]", "eval.every_steps=0",
         "eval.episodes=1", "checkpoint.every_steps=0", "checkpoint.save_replay=true", "progress=false",
@@ -67,6 +71,12 @@ def test_the_stored_target_is_the_state_of_its_own_frame(tmp_path, compose_cfg):
     assert checked > 60
     agent, _ = load_agent(state, torch.device("cpu"))  # evaluate.py's path
     assert isinstance(agent, AuxStateDQNAgent) and agent.predict_state(memory["frames"][:4, 0][None]).shape == (1, 40)
+    # benchmarks/aux_probe.py on the same run: R^2 <= 1 for every entry, the error a real mean
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from aux_probe import probe
+
+    res = probe(str(tmp_path / "run"), episodes=1)
+    assert res["frames"] > 10 and res["squared error"] > 0 and all(res[k] <= 1 for k in ("basket x", "orb 1 y"))
 
 
 def test_a_stopped_and_resumed_aux_run_is_bit_identical_to_the_straight_run(tmp_path, monkeypatch, compose_cfg):

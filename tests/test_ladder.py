@@ -198,7 +198,13 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     preset = compose_config(["experiment=level4", "seed=0"])
     assert OmegaConf.to_container(new4, resolve=True) == OmegaConf.to_container(preset, resolve=True)
     old2 = cfg("pix84_level2_batch128")  # level 2 before DrQ, with only the batch changed
-    assert (old2.agent.batch_size, old2.agent.augment) == (128, None)
+    assert (old2.agent.batch_size, old2.agent.augment, old2.agent.aux_state_weight) == (128, None, 0.0)
+    # 2026-12-24: level 2's preset took the auxiliary state loss; the DrQ runs before it pin it off
+    new2, preset2 = cfg("pix84_level2_aux1"), compose_config(["experiment=level2", "seed=0"])
+    assert OmegaConf.to_container(new2, resolve=True) == OmegaConf.to_container(preset2, resolve=True)
+    assert preset2.agent.aux_state_weight == 1.0
+    for name in ("pix84_level2_b128shift", "pix84_level2_b128shift_long", "diag_state_level2_freq2"):
+        assert cfg(name).agent.aux_state_weight == 0.0, name
     # 2026-12-16, before levels 2 and 3 took 84x84 frames and epsilon over 40%: 64x64, epsilon over 10%
     for name in ("abl_level2_one_orb", "rew_pix_level2_potential"):
         c = cfg(name)

@@ -1,22 +1,28 @@
 # @package _global_
 # Level 2 from pixels: 3 orbs at once, faster, wall bounces.
-# Measured (seeds 0, 1, 2, torch_threads=1, agent.actor_learner=false, this 2-core CPU machine with
-# three training runs sharing its two cores; docs/ladder.md, "DrQ's pairing to 100k steps"):
-# 100,000 steps in 42-59 min -> game score 5.7 [1.8, 6.1] (median [min, max]), 68% [58%, 69%] of
-# the good orbs caught; random -4.3, scripted expert 15.5.  NOT learned to the expert's level
-# (0.37 of it; half the way from random to the expert).
-# Twice the budget (total_steps=200000 agent.exploration_fraction=0.2, epsilon over the same 40k;
-# 100-116 min a seed on one core): 8.7 [6.1, 9.0], 73% caught, 0.56 of the expert (3 seeds).
+# Measured (seeds 0, 1, 2, torch_threads=1, agent.actor_learner=false, on a 2-core CPU machine, one
+# core each with a training run on the other; docs/ladder.md, "An auxiliary loss that predicts the
+# state vector"): 100,000 steps in 45-50 min -> game score 8.0 [5.7, 8.6] (median [min, max]),
+# 72% [68%, 73%] of the good orbs caught; random -4.3, scripted expert 15.5.  NOT learned to the
+# expert's level (0.52 of it; 0.62 of the way from random to the expert).
+# The auxiliary state loss (agent.aux_state_weight=1.0, orbcatch/dqn/aux_state.py): a second,
+# linear head predicts the state vector (what obs_type=state observes) from the conv features,
+# trained with the TD loss; the agent still acts from pixels alone.  Without it (the preset
+# before) the same seeds scored 5.7 [1.8, 6.1] at 100k and 8.7 [6.1, 9.0] at 200k steps
+# (total_steps=200000 agent.exploration_fraction=0.2 agent.aux_state_weight=0); with it each seed's
+# mean over its evaluations from 60k to 100k steps is above its own seed's without it (6.6 / 4.5 /
+# 5.0 against 3.0 / 3.3 / 3.5).
 # DrQ's pairing (Kostrikov et al. 2021): each sampled frame shifted by up to 4 pixels
-# (agent.augment=random_shift) and batches of 128.  The same preset with batches of 32 and no
-# shifts scored 0.7 [-1.3, 0.8] (53% caught) at 100k in 25-31 min; every DrQ seed ended above
-# every one of those.  Without the shifts, more replay (batches of 128, or an update every step)
-# fell behind it: the shifts are what lets the pixel network use the extra updates.
+# (agent.augment=random_shift) and batches of 128.  The preset with batches of 32 and no shifts
+# (and no aux loss) scored 0.7 [-1.3, 0.8] (53% caught) at 100k in 25-31 min; every DrQ seed ended
+# above every one of those.  Without the shifts, more replay (batches of 128, or an update every
+# step) fell behind it.
 # 84x84 frames: the one change of the 64x64 ablation outside the noise (64x64 scored -2.0 [-2.4, -1.5]).
 # reward=sparse: shaping toward the lowest orb (reward=potential) slows the state-vector agent
 # on this level (1.8 vs 8.5 at 40k).
-# From the state vector, add agent.augment=null (shifts need frames) and agent.batch_size=32 to
-# match docs/ladder.md's state-vector runs: env.kwargs.obs_type=state model=mlp preprocess=none ...
+# From the state vector, add agent.aux_state_weight=0 agent.augment=null (the aux loss and the
+# shifts need frames) and agent.batch_size=32 to match docs/ladder.md's state-vector runs:
+# env.kwargs.obs_type=state model=mlp preprocess=none ...
 # Reproduce: python train.py experiment=level2 (add torch_threads=1 agent.actor_learner=false to match).
 defaults:
   - override /env: level2
@@ -29,3 +35,4 @@ agent:
   exploration_fraction: 0.4   # epsilon 1 -> 0.02 over the first 40k steps, as the runs above
   batch_size: 128             # DrQ's pairing: 4x the samples per update ...
   augment: random_shift       # ... each frame shifted by up to agent.augment_pad=4 pixels (dqn/augment.py)
+  aux_state_weight: 1.0       # the auxiliary state loss, lambda = 1 (dqn/aux_state.py)
