@@ -126,9 +126,11 @@ def baseline_row(base: dict[str, Any], row: str, blanks: int) -> str:
             f"{b.get('expert', {}).get('return_mean', float('nan')):.1f} |" + " |" * blanks)
 
 
-def _header(first: str, marks: tuple[int, ...]) -> list[str]:
-    return [f"| {first} | seed | " + " | ".join(f"at {m // 1000}k" for m in marks) + " | best (step) | good caught, last |",
-            "|---|---|" + "---|" * len(marks) + "---|---|"]
+def _header(first: str, marks: tuple[int, ...], extra: str | None = None) -> list[str]:
+    """A per-seed table's two header lines: the marks, best and last catch rate (and ``extra``)."""
+    more = ("", "") if extra is None else (f" {extra} |", "---|")
+    return [f"| {first} | seed | " + " | ".join(f"at {m // 1000}k" for m in marks) + " | best (step) | good caught, last |"
+            + more[0], "|---|---|" + "---|" * len(marks) + "---|---|" + more[1]]
 
 
 def late_mean(r: dict[str, Any], start: int = 30_000) -> float | None:
@@ -233,8 +235,7 @@ def drq_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2 from pixels to 100k steps: DrQ's pairing (random shifts, batches of 128) against the
     preset's three runs (batches of 32, no shifts), every 20k steps, with each run's wall-clock."""
     marks = (20_000, 40_000, 60_000, 80_000, 100_000)
-    head = _header("level 2, pixels, 84x84, `reward=sparse`, 100k steps", marks)
-    lines = [head[0] + " wall-clock |", head[1] + "---|"]
+    lines = _header("level 2, pixels, 84x84, `reward=sparse`, 100k steps", marks, "wall-clock")
     named = {j.name: j for j in jobs()}
     for name, label in (("pixabl_level2_res84", "the preset before DrQ (batches of 32, no shifts)"),
                         ("pix84_level2_b128shift", "DrQ: `agent.batch_size=128 agent.augment=random_shift`")):
@@ -273,8 +274,7 @@ def aux_table(out: Path, base: dict[str, Any]) -> list[str]:
     rows are the first 100k steps of its 200k runs (the same seed and schedule: the 100k runs,
     evaluation for evaluation, whose own run directories are gone)."""
     marks = (20_000, 40_000, 60_000, 80_000, 100_000)
-    head = _header("level 2, pixels, 100k steps", marks)
-    lines = [head[0] + " mean at 60k-100k |", head[1] + "---|"]
+    lines = _header("level 2, pixels, 100k steps", marks, "mean at 60k-100k")
     named = {j.name: j for j in jobs()}
     for name, label in (("pix84_level2_b128shift_long", "the preset (DrQ's pairing; its 200k runs' first 100k)"),
                         ("pix84_level2_aux1", "with the auxiliary state loss: `agent.aux_state_weight=1.0`")):
