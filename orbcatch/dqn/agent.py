@@ -86,8 +86,12 @@ class DQNAgent:
         self.rng = np.random.default_rng(seed)
         self.updates = 0
 
+    def learned_parameters(self) -> list[nn.Parameter]:
+        """What the optimiser updates and the clipping covers: theta (a subclass may add its own)."""
+        return list(self.q_network.parameters())
+
     def build_optimizer(self) -> torch.optim.Optimizer:
-        return make_optimizer(self.q_network.parameters(), self.optimizer_name, self.lr, self.adam_eps)
+        return make_optimizer(self.learned_parameters(), self.optimizer_name, self.lr, self.adam_eps)
 
     # --- acting -------------------------------------------------------------------------
     @torch.inference_mode()  # no autograd bookkeeping at all while acting
@@ -135,7 +139,7 @@ class DQNAgent:
 
     def clip_gradient(self) -> float:
         """g <- g min(1, c / ||g||), c = max_grad_norm (Pascanu et al. 2013); returns ||g||."""
-        params = [p for p in self.q_network.parameters() if p.grad is not None]
+        params = [p for p in self.learned_parameters() if p.grad is not None]
         if not self.max_grad_norm:
             return float(torch.linalg.vector_norm(torch.stack([p.grad.norm() for p in params]))) if params else 0.0
         return float(nn.utils.clip_grad_norm_(params, self.max_grad_norm))

@@ -34,7 +34,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from orbcatch.dqn.agent import DQNAgent, make_optimizer
+from orbcatch.dqn.agent import DQNAgent
 from orbcatch.dqn.networks import ConvQNetwork
 from orbcatch.dqn.replay import ReplayBatch
 from orbcatch.errors import ConfigError
@@ -60,9 +60,9 @@ class AuxStateDQNAgent(DQNAgent):
         self.aux_weight = float(aux_weight)
         super().__init__(q_network, n_actions, **kwargs)
 
-    def build_optimizer(self) -> torch.optim.Optimizer:
-        return make_optimizer([*self.q_network.parameters(), *self.aux_head.parameters()],
-                              self.optimizer_name, self.lr, self.adam_eps)
+    def learned_parameters(self) -> list[nn.Parameter]:
+        """theta and g: one optimiser and one gradient-norm clip over both."""
+        return [*self.q_network.parameters(), *self.aux_head.parameters()]
 
     def update(self, batch: ReplayBatch) -> dict[str, Any]:
         """One gradient step on L_TD + lambda L_aux (the textbook update with one more term)."""
@@ -85,13 +85,6 @@ class AuxStateDQNAgent(DQNAgent):
         self.updates += 1
         return {"td_loss": td_loss.detach(), "aux_loss": aux_loss.detach(), "q_values": q.detach().mean(),
                 "grad_norm": grad_norm, "td_errors": (y - q).detach()}
-
-    def clip_gradient(self) -> float:
-        """The textbook clipping over theta and g together (one norm over both)."""
-        params = [p for p in [*self.q_network.parameters(), *self.aux_head.parameters()] if p.grad is not None]
-        if not self.max_grad_norm:
-            return float(torch.linalg.vector_norm(torch.stack([p.grad.norm() for p in params])))
-        return float(nn.utils.clip_grad_norm_(params, self.max_grad_norm))
 
     @torch.no_grad()
     def predict_state(self, obs: np.ndarray) -> np.ndarray:
