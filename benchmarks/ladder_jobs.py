@@ -185,6 +185,13 @@ def jobs() -> list[Job]:
     # 3 seeds ahead of pix84_level2_b128shift's 3: the level-2 preset since, level 2's pixel row
     out.append(Job("pix84_level2_aux1", "pixels", "level2", ("experiment=level2", "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 1"))
+    # the aux preset's seeds were still rising at 100k, as DrQ's were: twice the budget, epsilon over
+    # the same first 40k steps (its first 100k steps are the 100k run's); the replay memory is saved
+    # so that a run can be extended exactly (resume=<run> total_steps=...)
+    out.append(Job("pix84_level2_aux1_long", "long", "level2",
+                   ("experiment=level2", "agent.aux_state_weight=1.0", "total_steps=200000",
+                    "agent.exploration_fraction=0.2", "checkpoint.save_replay=true"), seeds=(0, 1, 2),
+                   note="the level-2 preset (the aux loss) to 200k steps"))
     out.append(Job("pix84_level3_aux1", "aux", "level3", ("experiment=level3", "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-3 preset with the auxiliary state loss, lambda 1"))
     out.append(Job("pix84_level3_b128shift", "pixels", "level3",
