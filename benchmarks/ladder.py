@@ -33,6 +33,7 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ladder_ablations import (  # noqa: E402
     ablation_table,
+    aux_long_table,
     aux_table,
     baseline_row,
     drq_long_table,
@@ -222,6 +223,7 @@ def collect(out: Path, images: Path) -> str:
             "## DrQ's pairing to 100k steps (level 2, pixels)", *drq_table(out, base), "",
             "## DrQ's level-2 preset to 200k steps", *drq_long_table(out, base), "",
             "## An auxiliary loss that predicts the state vector (level 2, pixels)", *aux_table(out, base), "",
+            "## The aux preset of level 2 to 200k steps", *aux_long_table(out, base), "",
             "## Level 3 with level 2's 84x84 recipe", *recipe_table(out, base, "level3", LEVEL3_RECIPES), "",
             "## Levels 5 and the 2x arena with level 3's recipe",
             *recipe_table(out, base, "level5", WIDE_RECIPES["level5"]), "",

@@ -175,15 +175,31 @@ def long_table(out: Path, base: dict[str, Any]) -> list[str]:
     return lines
 
 
+LONG_MARKS = (50_000, 100_000, 120_000, 140_000, 160_000, 180_000, 200_000)
+
+
 def drq_long_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2's DrQ preset to 200k steps (epsilon over the same first 40k) beside its 100k runs."""
-    marks = (50_000, 100_000, 120_000, 140_000, 160_000, 180_000, 200_000)
-    lines = _header("level 2, pixels, the preset (DrQ's pairing)", marks)
+    lines = _header("level 2, pixels, the preset (DrQ's pairing)", LONG_MARKS)
     named = {j.name: j for j in jobs()}
     for name, label in (("pix84_level2_b128shift", "100k (the preset's runs)"), ("pix84_level2_b128shift_long", "200k")):
         for r, stopped in finished_or_stopped(named[name], out):
-            lines.append(_score_row(label + stopped, r, marks))
-    lines.append(baseline_row(base, "level2", len(marks) + 1))
+            lines.append(_score_row(label + stopped, r, LONG_MARKS))
+    lines.append(baseline_row(base, "level2", len(LONG_MARKS) + 1))
+    return lines
+
+
+def aux_long_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 2 to 200k steps, with the auxiliary state loss (the preset's) and without it (DrQ's
+    pairing alone), each run with the mean of its last five evaluations (160k-200k)."""
+    lines = _header("level 2, pixels, 200k steps", LONG_MARKS, "mean at 160k-200k")
+    named = {j.name: j for j in jobs()}
+    for name, label in (("pix84_level2_b128shift_long", "DrQ's pairing, no aux loss"),
+                        ("pix84_level2_aux1_long", "with the aux loss (the preset)")):
+        for r, stopped in finished_or_stopped(named[name], out):
+            late = late_mean(r, 160_000)
+            lines.append(f"{_score_row(label + stopped, r, LONG_MARKS)} {'' if late is None else f'{late:.1f}'} |")
+    lines.append(baseline_row(base, "level2", len(LONG_MARKS) + 2))
     return lines
 
 

@@ -194,6 +194,12 @@ def jobs() -> list[Job]:
                    note="the level-2 preset (the aux loss) to 200k steps"))
     out.append(Job("pix84_level3_aux1", "aux", "level3", ("experiment=level3", "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-3 preset with the auxiliary state loss, lambda 1"))
+    # the aux loss's weight (level 2: lambda 3 against the preset's 1), and the aux loss on level 4,
+    # whose state vector holds the goal (the head must read the band to predict it)
+    out.append(Job("pix84_level2_aux3", "aux", "level2", ("experiment=level2", "agent.aux_state_weight=3.0"),
+                   seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 3"))
+    out.append(Job("pix84_level4_aux1", "aux", "level4", ("experiment=level4", *RECIPE3, "agent.aux_state_weight=1.0"),
+                   seeds=(0, 1, 2), note="the level-4 preset with the auxiliary state loss, lambda 1"))
     out.append(Job("pix84_level3_b128shift", "pixels", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))

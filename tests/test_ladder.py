@@ -205,6 +205,16 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert preset2.agent.aux_state_weight == 1.0
     for name in ("pix84_level2_b128shift", "pix84_level2_b128shift_long", "diag_state_level2_freq2"):
         assert cfg(name).agent.aux_state_weight == 0.0, name
+    # the aux preset to 200k: only the budget, epsilon over the same first 40k steps and the saved replay differ
+    long2 = OmegaConf.to_container(cfg("pix84_level2_aux1_long"), resolve=True)
+    want = OmegaConf.to_container(preset2, resolve=True)
+    want["total_steps"], want["agent"]["exploration_fraction"], want["checkpoint"]["save_replay"] = 200_000, 0.2, True
+    assert long2 == want and 0.2 * 200_000 == preset2.agent.exploration_fraction * preset2.total_steps
+    assert cfg("pix84_level2_aux3").agent.aux_state_weight == 3.0
+    aux4 = OmegaConf.to_container(cfg("pix84_level4_aux1"), resolve=True)
+    want4 = OmegaConf.to_container(preset, resolve=True)
+    want4["agent"]["aux_state_weight"] = 1.0
+    assert aux4 == want4
     # 2026-12-16, before levels 2 and 3 took 84x84 frames and epsilon over 40%: 64x64, epsilon over 10%
     for name in ("abl_level2_one_orb", "rew_pix_level2_potential"):
         c = cfg(name)
@@ -343,6 +353,27 @@ def test_the_drq_long_table_sets_the_200k_run_beside_the_100k_runs(tmp_path):
     lines = drq_long_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
     assert lines[2] == "| 100k (the preset's runs) | 1 | 4.0 | 9.0 |  |  |  |  |  | 9.0 (100k) | 68% |"
     assert lines[3] == "| 200k | 1 | 4.0 | 9.0 | 11.0 | 13.0 | 15.0 | 17.0 | 19.0 | 19.0 (200k) | 75% |"
+    assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
+
+
+def test_the_aux_long_table_sets_each_200k_run_with_its_mean_over_160k_to_200k(tmp_path):
+    """benchmarks/ladder_ablations.aux_long_table: the 200k runs with and without the aux loss,
+    the mean of each run's evaluations from 160k on in the last column."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_ablations import aux_long_table
+
+    def write(name, seed, scores, rate):
+        history = [{"step": 10_000 * (i + 1), "return_mean": s} for i, s in enumerate(scores)]
+        (tmp_path / f"{name}_s{seed}").mkdir()
+        (tmp_path / f"{name}_s{seed}" / "eval.json").write_text(json.dumps(
+            {"history": history, "catch_rate": rate, "return_mean": scores[-1]}))
+
+    write("pix84_level2_b128shift_long", 0, [float(i) for i in range(20)], 0.70)
+    write("pix84_level2_aux1_long", 0, [float(i) + 1.5 for i in range(20)], 0.80)
+    lines = aux_long_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
+    assert lines[2] == "| DrQ's pairing, no aux loss | 0 | 4.0 | 9.0 | 11.0 | 13.0 | 15.0 | 17.0 | 19.0 | 19.0 (200k) | 70% | 17.0 |"
+    assert lines[3] == ("| with the aux loss (the preset) | 0 | 5.5 | 10.5 | 12.5 | 14.5 | 16.5 | 18.5 | 20.5 | 20.5 (200k) "
+                        "| 80% | 18.5 |")
     assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
 
 
