@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from functools import partial
 from pathlib import Path
 
 import gymnasium as gym
@@ -336,18 +337,21 @@ def evaluate_policy_scores(name, level, episodes, seed):
     return evaluate_policy(name, level=level, episodes=episodes, seed=seed)["scores"]
 
 
+def _write_scores(out, name, seed, scores, rate):
+    """A finished run's eval.json: one evaluation every 10k steps, the last catch rate."""
+    history = [{"step": 10_000 * (i + 1), "return_mean": s} for i, s in enumerate(scores)]
+    (out / f"{name}_s{seed}").mkdir()
+    (out / f"{name}_s{seed}" / "eval.json").write_text(json.dumps(
+        {"history": history, "catch_rate": rate, "return_mean": scores[-1]}))
+
+
 def test_the_drq_long_table_sets_the_200k_run_beside_the_100k_runs(tmp_path):
     """benchmarks/ladder_ablations.drq_long_table: the 200k run's evaluations at 50k-200k, its best
     evaluation and last catch rate, under the 100k runs' rows (empty cells past 100k)."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from ladder_ablations import drq_long_table
 
-    def write(name, seed, scores, rate):
-        history = [{"step": 10_000 * (i + 1), "return_mean": s} for i, s in enumerate(scores)]
-        (tmp_path / f"{name}_s{seed}").mkdir()
-        (tmp_path / f"{name}_s{seed}" / "eval.json").write_text(json.dumps(
-            {"history": history, "catch_rate": rate, "return_mean": scores[-1]}))
-
+    write = partial(_write_scores, tmp_path)
     write("pix84_level2_b128shift", 1, [float(i) for i in range(10)], 0.68)
     write("pix84_level2_b128shift_long", 1, [float(i) for i in range(20)], 0.754)
     lines = drq_long_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
@@ -362,12 +366,7 @@ def test_the_aux_long_table_sets_each_200k_run_with_its_mean_over_160k_to_200k(t
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from ladder_ablations import aux_long_table
 
-    def write(name, seed, scores, rate):
-        history = [{"step": 10_000 * (i + 1), "return_mean": s} for i, s in enumerate(scores)]
-        (tmp_path / f"{name}_s{seed}").mkdir()
-        (tmp_path / f"{name}_s{seed}" / "eval.json").write_text(json.dumps(
-            {"history": history, "catch_rate": rate, "return_mean": scores[-1]}))
-
+    write = partial(_write_scores, tmp_path)
     write("pix84_level2_b128shift_long", 0, [float(i) for i in range(20)], 0.70)
     write("pix84_level2_aux1_long", 0, [float(i) + 1.5 for i in range(20)], 0.80)
     lines = aux_long_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
