@@ -150,18 +150,23 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> list[str]:
 
     fig, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=False)
     by = {(j.group, j.row): j for j in jobs()}
+    extra = [j for j in jobs() if j.group in ("drq_wide", "aux") or j.name.endswith("_long")
+             or (j.group == "reward" and j.name.startswith("rew_pix"))]
+    drawn = [(job, runs) for job in extra if (runs := finished(job, out))]
+    notes = list(dict.fromkeys(job.note for job, _ in drawn))
+    colours = {note: f"C{2 + i % 8}" for i, note in enumerate(notes)}  # one colour per legend label, in every panel
     for ax, row in zip(axes.ravel(), ROWS, strict=True):
         for group, style, colour in (("pixels", "-o", "C0"), ("state", "--", "C1")):
             for i, r in enumerate(finished(by[(group, row)], out)):  # one legend entry per group
                 h = r["history"]
                 ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], style, ms=3, color=colour,
                         label=f"DQN from {group}" if i == 0 else None)
-        extra = [j for j in jobs() if j.row == row and (j.group in ("drq_wide", "aux") or j.name.endswith("b128shift_long")
-                                                         or (j.group == "reward" and j.name.startswith("rew_pix")))]
-        for job, colour in zip(extra, ("C2", "C3", "C4", "C5"), strict=False):
-            for i, r in enumerate(finished(job, out)):
+        for job, runs in drawn:
+            if job.row != row:
+                continue
+            for i, r in enumerate(runs):
                 h = r["history"]
-                ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], "-", color=colour,
+                ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], "-", color=colours[job.note],
                         label=f"DQN from {job.note}" if i == 0 else None)
         for name, colour in (("expert", "green"), ("random", "red")):
             if row in base:
@@ -170,11 +175,10 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> list[str]:
         ax.set_xlabel("agent steps")
         ax.set_ylabel("game score (10 eval episodes)")
     handles = {label: h for ax in axes.ravel() for h, label in zip(*ax.get_legend_handles_labels(), strict=True)}
-    fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=4, fontsize=9)
-    fig.subplots_adjust(bottom=0.12)
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
+    fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=3, fontsize=8)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=80)
+    fig.savefig(path, dpi=80, bbox_inches="tight")  # the whole legend, however long its labels
     plt.close(fig)
     return list(handles)
 
