@@ -2,6 +2,7 @@
 
     python benchmarks/ladder_bc.py --level level2 --episodes 40          # pixels, the preset's frames and small_cnn
     python benchmarks/ladder_bc.py --level level2 --episodes 40 --state  # the state vector and the MLP
+    python benchmarks/ladder_bc.py --level level2 --episodes 600 --val-episodes 60 model=nature_cnn  # any override
 
 A diagnostic of the goal ladder (docs/ladder.md): the DQN from pixels stays far below the same
 DQN on the state vector.  Either the input (84x84 gray frames, 4 stacked, frame skip 4) and
@@ -11,7 +12,12 @@ the budget.  Supervised learning settles it: the scripted expert (``orbcatch.env
 ``env_factory``), each agent step's observation is labelled with the expert's action, the
 preset's Q-network is trained by cross-entropy on its outputs as logits (Adam, minibatches of 64),
 and its greedy policy plays the evaluation episodes of the ladder (seeds 1000000...).  The same
-network class, input and control rate as the DQN; only the learning signal differs.
+network class, input and control rate as the DQN; only the learning signal differs.  Trailing
+arguments are Hydra overrides of the preset (another network, frame skip, frame size), so the
+same test screens a change of architecture or input in minutes before a DQN run spends an hour on
+it.  ``--val-episodes N`` plays N more expert episodes (the seeds after the training ones) and
+reports the accuracy on them after every epoch: the training accuracy alone cannot tell
+memorising the demonstrations from learning the mapping.
 """
 
 from __future__ import annotations
@@ -50,7 +56,16 @@ def demonstrations(cfg, episodes: int, seed: int) -> tuple[np.ndarray, np.ndarra
     return np.stack(obs_all), np.asarray(act_all, np.int64), float(np.mean(scores))
 
 
-def clone(cfg, obs: np.ndarray, actions: np.ndarray, epochs: int, seed: int) -> torch.nn.Module:
+@torch.no_grad()
+def accuracy(net: torch.nn.Module, obs: np.ndarray, actions: np.ndarray) -> float:
+    """The fraction of ``obs`` whose greedy action is the expert's."""
+    hits = sum(int((net(torch.from_numpy(obs[i:i + 256])).argmax(1) == torch.from_numpy(actions[i:i + 256])).sum())
+               for i in range(0, len(obs), 256))
+    return hits / len(obs)
+
+
+def clone(cfg, obs: np.ndarray, actions: np.ndarray, epochs: int, seed: int,
+          val: tuple[np.ndarray, np.ndarray] | None = None) -> torch.nn.Module:
     torch.manual_seed(seed)
     net = q_network(cfg, obs.shape[1:], 3)
     opt = torch.optim.Adam(net.parameters(), lr=5e-4)
@@ -66,7 +81,8 @@ def clone(cfg, obs: np.ndarray, actions: np.ndarray, epochs: int, seed: int) -> 
             loss.backward()
             opt.step()
             hits += int((logits.argmax(1) == y_all[idx]).sum())
-        print(f"  epoch {epoch + 1}: training accuracy {hits / len(obs):.1%}", flush=True)
+        held_out = f", held-out accuracy {accuracy(net, *val):.1%}" if val is not None else ""
+        print(f"  epoch {epoch + 1}: training accuracy {hits / len(obs):.1%}{held_out}", flush=True)
     return net
 
 
@@ -94,20 +110,29 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--epochs", type=int, default=10)
     p.add_argument("--state", action="store_true", help="the state vector and the MLP instead of pixels")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--val-episodes", type=int, default=0, help="more expert episodes for a held-out accuracy")
+    p.add_argument("--eval-episodes", type=int, default=10, help="greedy evaluation episodes (the ladder's 10)")
+    p.add_argument("overrides", nargs="*", help="Hydra overrides after the preset's, e.g. model=nature_cnn")
     args = p.parse_args(argv)
     torch.set_num_threads(1)
-    cfg = compose([f"experiment={args.level}", *(STATE if args.state else [])])
+    cfg = compose([f"experiment={args.level}", *(STATE if args.state else []), *args.overrides])
     t0 = time.perf_counter()
     obs, actions, expert_score = demonstrations(cfg, args.episodes, seed=args.seed)
     counts = np.bincount(actions, minlength=3) / len(actions)
     print(f"{len(obs):,} expert steps from {args.episodes} episodes (expert {expert_score:.1f} on them; "
           f"actions left/stay/right {counts[0]:.0%}/{counts[1]:.0%}/{counts[2]:.0%}), obs {obs.shape[1:]} "
           f"{obs.dtype}, {time.perf_counter() - t0:.0f} s", flush=True)
-    net = clone(cfg, obs, actions, args.epochs, args.seed)
-    res = play(cfg, net, episodes=10, seed=int(cfg.eval.seed))
+    val = None
+    if args.val_episodes:
+        val_obs, val_actions, _ = demonstrations(cfg, args.val_episodes, seed=args.seed + args.episodes)
+        val = (val_obs, val_actions)
+    net = clone(cfg, obs, actions, args.epochs, args.seed, val)
+    res = play(cfg, net, episodes=args.eval_episodes, seed=int(cfg.eval.seed))
     what = "state vector, MLP" if args.state else f"pixels {tuple(obs.shape[1:])}, {cfg.model._target_.split('.')[-1]}"
-    print(f"| {args.level} | {what} | {args.episodes} | {len(obs):,} | {res['return_mean']:.1f} "
-          f"| {100 * res['catch_rate']:.0f}% | {time.perf_counter() - t0:.0f} s |")
+    extra = f" {' '.join(args.overrides)}" if args.overrides else ""
+    held_out = f" | {accuracy(net, *val):.1%}" if val is not None else ""
+    print(f"| {args.level}{extra} | {what} | {args.episodes} | {len(obs):,}{held_out} | {res['return_mean']:.1f} "
+          f"| {100 * res['catch_rate']:.0f}% | {args.eval_episodes} | {time.perf_counter() - t0:.0f} s |")
 
 
 if __name__ == "__main__":

@@ -11,6 +11,7 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import pytest
+import torch
 import yaml
 from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
@@ -261,6 +262,27 @@ def test_behaviour_cloning_data_is_the_experts_own_play_at_the_agents_control_ra
     assert obs.shape == (len(actions), 40) and set(actions.tolist()) <= {0, 1, 2} and len(set(actions.tolist())) == 3
     level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
     assert score == evaluate_policy("expert", level=level, episodes=2, seed=5, frame_skip=4)["return_mean"]
+
+
+def test_behaviour_cloning_takes_overrides_and_scores_held_out_accuracy():
+    """ladder_bc's trailing arguments reach the composed preset (here frame skip 2: about twice the
+    agent steps of frame skip 4 on the same episodes, or more: the expert playing at the finer rate
+lasts longer on these two), and its accuracy is the fraction of states
+    whose greedy action is the expert's: a network that always answers 'stay' scores the share of
+    'stay' among the expert's actions, exactly."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_bc import accuracy, demonstrations
+    from ladder_jobs import STATE
+
+    skip4 = demonstrations(composed("experiment=level2", *STATE), episodes=2, seed=5)[0]
+    skip2 = demonstrations(composed("experiment=level2", *STATE, "preprocess.frame_skip=2"), episodes=2, seed=5)
+    assert 1.8 < len(skip2[0]) / len(skip4) < 3.0
+    stay = torch.nn.Linear(40, 3)
+    torch.nn.init.zeros_(stay.weight)
+    with torch.no_grad():
+        stay.bias.copy_(torch.tensor([0.0, 1.0, 0.0]))
+    assert accuracy(stay, skip2[0], skip2[1]) == pytest.approx(float(np.mean(skip2[1] == 1)))
+    assert 0.0 < accuracy(stay, skip2[0], skip2[1]) < 1.0
 
 
 def test_the_drq_table_reads_each_runs_evaluations_and_wall_clock(tmp_path):
