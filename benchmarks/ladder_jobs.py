@@ -200,6 +200,12 @@ def jobs() -> list[Job]:
                    seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 3"))
     out.append(Job("pix84_level4_aux1", "aux", "level4", ("experiment=level4", *RECIPE3, "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-4 preset with the auxiliary state loss, lambda 1"))
+    # behaviour cloning says the network is a bound: cloned from 600 expert episodes the Nature CNN
+    # plays level 2 at 10.7 where small_cnn plays 6.8 (30 evaluation episodes; docs/ladder.md,
+    # "Behaviour cloning"): the aux preset with the Nature CNN (3 conv + 512)
+    out.append(Job("pix84_level2_aux1_nature", "aux", "level2",
+                   ("experiment=level2", "agent.aux_state_weight=1.0", "model=nature_cnn"), seeds=(0, 1, 2),
+                   note="the level-2 preset (the aux loss) with the Nature CNN"))
     out.append(Job("pix84_level3_b128shift", "pixels", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))
