@@ -217,6 +217,12 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     want4 = OmegaConf.to_container(preset, resolve=True)
     want4["agent"]["aux_state_weight"] = 1.0
     assert aux4 == want4
+    # the aux preset with the Nature CNN: only the network differs
+    nature2 = OmegaConf.to_container(cfg("pix84_level2_aux1_nature"), resolve=True)
+    want2n = OmegaConf.to_container(compose_config(["experiment=level2", "model=nature_cnn", "seed=0"]), resolve=True)
+    assert nature2 == want2n and nature2["model"]["_target_"].endswith(".nature_cnn")
+    assert {k: v for k, v in nature2.items() if k != "model"} == {k: v for k, v in
+                                                                  OmegaConf.to_container(preset2, resolve=True).items() if k != "model"}
     # 2026-12-16, before levels 2 and 3 took 84x84 frames and epsilon over 40%: 64x64, epsilon over 10%
     for name in ("abl_level2_one_orb", "rew_pix_level2_potential"):
         c = cfg(name)
