@@ -29,6 +29,7 @@ def cue_table(out: Path) -> list[str]:
     for name, what in (("pix_level4", "pixels, trained seeing the band"),
                        ("pix84_level4", "pixels 84x84 (`reward=sparse`), trained seeing the band"),
                        ("pix84_level4_b128shift", "pixels 84x84, DrQ's pairing, trained seeing the band"),
+                       ("pix84_level4_aux1", "pixels 84x84, DrQ's pairing and the aux loss, trained seeing the band"),
                        ("state_level4", "state vector")):
         for r in finished(named[name], out):
             for mode, value in CUE_MODES.items():
