@@ -218,6 +218,8 @@ def collect(out: Path, images: Path) -> str:
             *ladder_table(out, base, "state2", also={"level2": "diag_state_level2_freq2"}), "",
             "## Goal cue (level 4)", *cue_table(out), "",
             "## Goal cue, paired (level 4, pixels, DrQ's pairing, 50 episodes)", *paired_cue_table(out), "",
+            "## Goal cue, paired, with the aux loss (level 4, pixels, 50 episodes)",
+            *paired_cue_table(out, job="pix84_level4_aux1"), "",
             "## Trained with and without the goal (level 4, state vector)", *cue_training_table(out), "",
             "## Ablation (level 2, pixels)", *ablation_table(out, base), "",
             "## Why pixels lag on level 2: one change each, 100,000 steps", *pixel_ablation_table(out, base), "",
