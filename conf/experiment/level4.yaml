@@ -8,6 +8,9 @@
 # 1.6 and 1.2 points an episode (Wilcoxon p < 0.001), seed 1 0.5 (p = 0.13).
 # The same preset trained without the band (show_goal_cue=false, 3 seeds) scores -4.06 to -4.18 on
 # those episodes, below every band-seeing seed (-3.26 to -3.84).
+# With the auxiliary state loss (agent.aux_state_weight=1.0, 1 seed, 47 min): final -2.7, -2.48 on
+# those episodes, and a wrong band costs it 3.4 points an episode (p < 1e-4): it reads the band
+# more strongly.  Not in the preset until more seeds and its no-band twin are run.
 # Level 3's recipe: 84x84 frames, reward=sparse, epsilon over the first 40k steps, DrQ's pairing
 # (random shifts with batches of 128).  The preset before it (64x64, reward=potential, 150k steps,
 # batches of 32, seed 0, 24 min): -4.3 / 29% caught, and it ignored the band (wrong band: -4.2);
