@@ -15,6 +15,8 @@
 # seeds 0 and 1, 82 min each): 9.7 and 8.9 (0.57-0.63 of the expert); the means of the last five
 # evaluations 9.4 / 9.7 against 6.9 / 7.4 without the aux loss, flat from 160k on.
 # agent.aux_state_weight=3.0 (seeds 0, 1) is level with 1.0 at 100k (means at 60k-100k 6.8 / 4.4).
+# model=nature_cnn (seeds 0, 1, 94-99 min each): 8.3 / 9.5 at 100k (means at 60k-100k 6.4 / 8.7),
+# what small_cnn reaches in 200k steps, in about the same time of a core; the preset keeps small_cnn.
 # DrQ's pairing (Kostrikov et al. 2021): each sampled frame shifted by up to 4 pixels
 # (agent.augment=random_shift) and batches of 128.  The preset with batches of 32 and no shifts
 # (and no aux loss) scored 0.7 [-1.3, 0.8] (53% caught) at 100k in 25-31 min; every DrQ seed ended
