@@ -30,12 +30,15 @@ from pathlib import Path
 import numpy as np
 import torch
 import torch.nn.functional as F
+from hydra.errors import HydraException
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ladder_jobs import STATE, compose  # noqa: E402
 
 from orbcatch.config.build import env_factory, q_network  # noqa: E402
 from orbcatch.envs.expert import ScriptedExpert  # noqa: E402
+from orbcatch.errors import OrbCatchError  # noqa: E402
+from orbcatch.training import prepare  # noqa: E402
 
 
 def demonstrations(cfg, episodes: int, seed: int) -> tuple[np.ndarray, np.ndarray, float]:
@@ -115,7 +118,12 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("overrides", nargs="*", help="Hydra overrides after the preset's, e.g. model=nature_cnn")
     args = p.parse_args(argv)
     torch.set_num_threads(1)
-    cfg = compose([f"experiment={args.level}", *(STATE if args.state else []), *args.overrides])
+    try:  # a bad override or value: one line naming it (and Hydra's allowed options), before any episode
+        cfg = compose([f"experiment={args.level}", *(STATE if args.state else []), *args.overrides])
+        prepare(cfg)  # train.py's checks that need no env step
+    except (HydraException, OrbCatchError) as err:
+        message = " ".join(str(err).split()).split(" Config search path:")[0]
+        raise SystemExit(f"ladder_bc.py: {message}") from None
     t0 = time.perf_counter()
     obs, actions, expert_score = demonstrations(cfg, args.episodes, seed=args.seed)
     counts = np.bincount(actions, minlength=3) / len(actions)

@@ -291,6 +291,19 @@ lasts longer on these two), and its accuracy is the fraction of states
     assert 0.0 < accuracy(stay, skip2[0], skip2[1]) < 1.0
 
 
+def test_behaviour_cloning_refuses_a_bad_override_in_one_line_before_any_episode():
+    """A Hydra override that names no option, and a value train.py refuses, stop ladder_bc.py with
+    one line naming the key and what is allowed (no traceback, no expert episode played)."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_bc import main
+
+    for override, want in (("model=nope", "Available options in 'model': dueling_mlp"),
+                           ("agent.batch_size=-3", "agent.batch_size = -3 is out of range; allowed: an integer >= 1")):
+        with pytest.raises(SystemExit) as exc:
+            main(["--episodes", "1", override])
+        assert want in str(exc.value) and "\n" not in str(exc.value), override
+
+
 def test_the_drq_table_reads_each_runs_evaluations_and_wall_clock(tmp_path):
     """benchmarks/ladder_ablations.drq_table: one row per finished run of the preset and of DrQ's
     pairing, the game score at every 20k steps, the best evaluation, the last catch rate, minutes."""
