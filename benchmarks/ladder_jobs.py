@@ -200,6 +200,10 @@ def jobs() -> list[Job]:
                    seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 3"))
     out.append(Job("pix84_level4_aux1", "aux", "level4", ("experiment=level4", *RECIPE3, "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-4 preset with the auxiliary state loss, lambda 1"))
+    # its twin trained without the band: does the aux run's score come from reading the band?
+    out.append(Job("pix84_level4_aux1_nocue", "cue", "level4",
+                   ("experiment=level4", *RECIPE3, "agent.aux_state_weight=1.0", "env.kwargs.level.show_goal_cue=false"),
+                   seeds=(0, 1, 2), note="level 4 with the aux loss, trained without the cue band"))
     # behaviour cloning says the network is a bound: cloned from 600 expert episodes the Nature CNN
     # plays level 2 at 10.7 where small_cnn plays 6.8 (30 evaluation episodes; docs/ladder.md,
     # "Behaviour cloning"): the aux preset with the Nature CNN (3 conv + 512)

@@ -217,6 +217,10 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     want4 = OmegaConf.to_container(preset, resolve=True)
     want4["agent"]["aux_state_weight"] = 1.0
     assert aux4 == want4
+    # its twin: only the band differs (the state the aux head predicts then hides the goal as well)
+    twin4 = OmegaConf.to_container(cfg("pix84_level4_aux1_nocue"), resolve=True)
+    want4["env"]["kwargs"]["level"]["show_goal_cue"] = False
+    assert twin4 == want4 and aux4["env"]["kwargs"]["level"]["show_goal_cue"] is True
     # the aux preset with the Nature CNN: only the network differs
     nature2 = OmegaConf.to_container(cfg("pix84_level2_aux1_nature"), resolve=True)
     want2n = OmegaConf.to_container(compose_config(["experiment=level2", "model=nature_cnn", "seed=0"]), resolve=True)
