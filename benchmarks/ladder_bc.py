@@ -3,6 +3,7 @@
     python benchmarks/ladder_bc.py --level level2 --episodes 40          # pixels, the preset's frames and small_cnn
     python benchmarks/ladder_bc.py --level level2 --episodes 40 --state  # the state vector and the MLP
     python benchmarks/ladder_bc.py --level level2 --episodes 600 --val-episodes 60 model=nature_cnn  # any override
+    python benchmarks/ladder_bc.py --level level4 --episodes 300 --expert expert_cue  # the goal read from the band
 
 A diagnostic of the goal ladder (docs/ladder.md): the DQN from pixels stays far below the same
 DQN on the state vector.  Either the input (84x84 gray frames, 4 stacked, frame skip 4) and
@@ -36,14 +37,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ladder_jobs import STATE, compose  # noqa: E402
 
 from orbcatch.config.build import env_factory, q_network  # noqa: E402
-from orbcatch.envs.expert import ScriptedExpert  # noqa: E402
+from orbcatch.envs.expert import make_policy  # noqa: E402
 from orbcatch.errors import OrbCatchError  # noqa: E402
 from orbcatch.training import prepare  # noqa: E402
 
 
-def demonstrations(cfg, episodes: int, seed: int) -> tuple[np.ndarray, np.ndarray, float]:
-    """(observations, expert actions, the expert's mean game score) over ``episodes`` episodes."""
-    env, expert = env_factory(cfg)(), ScriptedExpert(frame_skip=int(cfg.preprocess.frame_skip))
+def demonstrations(cfg, episodes: int, seed: int, expert: str = "expert") -> tuple[np.ndarray, np.ndarray, float]:
+    """(observations, expert actions, the expert's mean game score) over ``episodes`` episodes;
+    ``expert="expert_cue"``: the expert that follows only the goal shown now (level 4's band),
+    whose choices the frames determine, where ``"expert"`` also foresees the goal's next flip."""
+    env = env_factory(cfg)()
+    expert = make_policy(expert, frame_skip=int(cfg.preprocess.frame_skip))
     obs_all, act_all, scores = [], [], []
     for ep in range(episodes):
         obs, info = env.reset(seed=seed + ep)
@@ -115,6 +119,8 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--val-episodes", type=int, default=0, help="more expert episodes for a held-out accuracy")
     p.add_argument("--eval-episodes", type=int, default=10, help="greedy evaluation episodes (the ladder's 10)")
+    p.add_argument("--expert", choices=("expert", "expert_cue"), default="expert",
+                   help="the demonstrator: expert_cue follows only the goal shown now (levels 4-5)")
     p.add_argument("overrides", nargs="*", help="Hydra overrides after the preset's, e.g. model=nature_cnn")
     args = p.parse_args(argv)
     torch.set_num_threads(1)
@@ -125,14 +131,15 @@ def main(argv: list[str] | None = None) -> None:
         message = " ".join(str(err).split()).split(" Config search path:")[0]
         raise SystemExit(f"ladder_bc.py: {message}") from None
     t0 = time.perf_counter()
-    obs, actions, expert_score = demonstrations(cfg, args.episodes, seed=args.seed)
+    obs, actions, expert_score = demonstrations(cfg, args.episodes, seed=args.seed, expert=args.expert)
     counts = np.bincount(actions, minlength=3) / len(actions)
-    print(f"{len(obs):,} expert steps from {args.episodes} episodes (expert {expert_score:.1f} on them; "
+    print(f"{len(obs):,} {args.expert} steps from {args.episodes} episodes (expert {expert_score:.1f} on them; "
           f"actions left/stay/right {counts[0]:.0%}/{counts[1]:.0%}/{counts[2]:.0%}), obs {obs.shape[1:]} "
           f"{obs.dtype}, {time.perf_counter() - t0:.0f} s", flush=True)
     val = None
     if args.val_episodes:
-        val_obs, val_actions, _ = demonstrations(cfg, args.val_episodes, seed=args.seed + args.episodes)
+        val_obs, val_actions, _ = demonstrations(cfg, args.val_episodes, seed=args.seed + args.episodes,
+                                                 expert=args.expert)
         val = (val_obs, val_actions)
     net = clone(cfg, obs, actions, args.epochs, args.seed, val)
     res = play(cfg, net, episodes=args.eval_episodes, seed=int(cfg.eval.seed))

@@ -260,7 +260,8 @@ def test_a_stopped_runs_history_read_from_tensorboard_is_its_eval_history(tmp_pa
 def test_behaviour_cloning_data_is_the_experts_own_play_at_the_agents_control_rate():
     """benchmarks/ladder_bc.py labels the training env's observations with the expert's actions:
     played through the preset's wrappers, the expert scores exactly what evaluate_policy gives it
-    on the raw env with each action held 4 steps (the same seeds)."""
+    on the raw env with each action held 4 steps (the same seeds), and so does level 4's
+    ``expert_cue`` demonstrator (``--expert expert_cue``)."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from ladder_bc import demonstrations
     from ladder_jobs import STATE
@@ -272,6 +273,12 @@ def test_behaviour_cloning_data_is_the_experts_own_play_at_the_agents_control_ra
     assert obs.shape == (len(actions), 40) and set(actions.tolist()) <= {0, 1, 2} and len(set(actions.tolist())) == 3
     level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
     assert score == evaluate_policy("expert", level=level, episodes=2, seed=5, frame_skip=4)["return_mean"]
+    # level 4's demonstrator that follows only the band shown now plays as evaluate_policy's expert_cue
+    cfg4 = composed("experiment=level4", *STATE)
+    level4 = OmegaConf.to_container(cfg4.env.kwargs.level, resolve=True)
+    for name in ("expert", "expert_cue"):
+        got = demonstrations(cfg4, episodes=2, seed=5, expert=name)[2]
+        assert got == evaluate_policy(name, level=level4, episodes=2, seed=5, frame_skip=4)["return_mean"], name
 
 
 def test_behaviour_cloning_takes_overrides_and_scores_held_out_accuracy():
