@@ -134,7 +134,7 @@ def main(argv: list[str] | None = None) -> None:
     obs, actions, expert_score = demonstrations(cfg, args.episodes, seed=args.seed, expert=args.expert)
     counts = np.bincount(actions, minlength=3) / len(actions)
     print(f"{len(obs):,} {args.expert} steps from {args.episodes} episodes (expert {expert_score:.1f} on them; "
-          f"actions left/stay/right {counts[0]:.0%}/{counts[1]:.0%}/{counts[2]:.0%}), obs {obs.shape[1:]} "
+          f"actions noop/left/right {counts[0]:.0%}/{counts[1]:.0%}/{counts[2]:.0%}), obs {obs.shape[1:]} "
           f"{obs.dtype}, {time.perf_counter() - t0:.0f} s", flush=True)
     val = None
     if args.val_episodes:

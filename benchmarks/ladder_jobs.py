@@ -39,7 +39,7 @@ RECIPE3 = ("preprocess=gray84_stack4", "reward=sparse", "total_steps=100000", "a
            "agent.batch_size=128", "agent.augment=random_shift")
 STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preprocess.frame_skip=4", *BEFORE_DRQ,
          "agent.aux_state_weight=0.0"]  # the aux loss predicts the state from frames: none here
-# jobs on level 2 run before its preset took the auxiliary state loss (2026-12-24) pin it off
+# jobs on levels 2 and 4 run before their presets took the auxiliary state loss (2026-12-24) pin it off
 NO_AUX = "agent.aux_state_weight=0.0"
 ARENA2X = ["experiment=arena2x"]
 LEVEL5 = "kwargs.level={base: 5}"  # evaluate.py env_set: a curriculum checkpoint on level 5
@@ -195,10 +195,11 @@ def jobs() -> list[Job]:
     out.append(Job("pix84_level3_aux1", "aux", "level3", ("experiment=level3", "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-3 preset with the auxiliary state loss, lambda 1"))
     # the aux loss's weight (level 2: lambda 3 against the preset's 1), and the aux loss on level 4,
-    # whose state vector holds the goal (the head must read the band to predict it)
+    # whose state vector holds the goal (the head must read the band to predict it): 3 seeds above
+    # DrQ's 3 on the paired cue episodes, the level-4 preset since, level 4's pixel row
     out.append(Job("pix84_level2_aux3", "aux", "level2", ("experiment=level2", "agent.aux_state_weight=3.0"),
                    seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 3"))
-    out.append(Job("pix84_level4_aux1", "aux", "level4", ("experiment=level4", *RECIPE3, "agent.aux_state_weight=1.0"),
+    out.append(Job("pix84_level4_aux1", "pixels", "level4", ("experiment=level4", *RECIPE3, "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-4 preset with the auxiliary state loss, lambda 1"))
     # its twin trained without the band: does the aux run's score come from reading the band?
     out.append(Job("pix84_level4_aux1_nocue", "cue", "level4",
@@ -214,8 +215,8 @@ def jobs() -> list[Job]:
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))
     # level 4 with DrQ's pairing for the pixel cue test (100k steps, epsilon over the first 40k):
-    # 3 seeds above the 64x64 preset's run, the level-4 preset since, level 4's pixel row
-    out.append(Job("pix84_level4_b128shift", "pixels", "level4",
+    # 3 seeds above the 64x64 preset's run, the level-4 preset until it took the aux loss (2026-12-24)
+    out.append(Job("pix84_level4_b128shift", "drq", "level4",
                    ("experiment=level4", *RECIPE3),
                    seeds=(0, 1, 2), note="pixels 84x84, DrQ's pairing"))
     out.append(Job("pix84_level4_b128shift_nocue", "cue", "level4",
@@ -260,8 +261,8 @@ def jobs() -> list[Job]:
 
 
 def _pin_aux(job: Job) -> Job:
-    """A level-2 job that does not set the auxiliary state loss runs without it (NO_AUX)."""
-    if "experiment=level2" not in job.overrides or any(o.startswith("agent.aux_state_weight=") for o in job.overrides):
+    """A level-2 or level-4 job that does not set the auxiliary state loss runs without it (NO_AUX)."""
+    if not {"experiment=level2", "experiment=level4"} & set(job.overrides) or any(o.startswith("agent.aux_state_weight=") for o in job.overrides):
         return job
     return replace(job, overrides=(*job.overrides, NO_AUX))
 

@@ -52,6 +52,8 @@ def test_preset_composes_to_its_level_and_measured_budget(name):
     assert cfg.agent.exploration_fraction == (0.4 if recipe84 else 0.1)
     drq = name in ("level2", "level3", "level4")  # DrQ's pairing, 3 seeds ahead of batches of 32 without shifts (docs/ladder.md)
     assert (cfg.agent.batch_size, cfg.agent.augment) == ((128, "random_shift") if drq else (32, None))
+    aux = name in ("level2", "level4")  # the auxiliary state loss, 3 seeds ahead of DrQ alone (docs/ladder.md)
+    assert cfg.agent.aux_state_weight == (1.0 if aux else 0.0)
 
 
 def test_a_contradicting_env_is_visible_in_the_composed_config():
@@ -196,9 +198,13 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert (old4.agent.exploration_fraction, old4.agent.batch_size, old4.agent.augment) == (0.1, 32, None)
     assert cfg("pix_level4_nocue").env.kwargs.level.show_goal_cue is False
     assert cfg("state_level4").agent.augment is None and cfg("cuestate_level4_shown").agent.augment is None
-    new4 = cfg("pix84_level4_b128shift")  # level 3's recipe: now the preset itself
-    preset = compose_config(["experiment=level4", "seed=0"])
-    assert OmegaConf.to_container(new4, resolve=True) == OmegaConf.to_container(preset, resolve=True)
+    # level 3's recipe on level 4: the preset until it took the auxiliary state loss (2026-12-24)
+    new4, preset = cfg("pix84_level4_b128shift"), compose_config(["experiment=level4", "seed=0"])
+    assert preset.agent.aux_state_weight == 1.0 and new4.agent.aux_state_weight == 0.0
+    drq4 = OmegaConf.to_container(new4, resolve=True)
+    drq4["agent"]["aux_state_weight"] = 1.0
+    assert drq4 == OmegaConf.to_container(preset, resolve=True)
+    assert cfg("pix84_level4_b128shift_nocue").agent.aux_state_weight == 0.0
     old2 = cfg("pix84_level2_batch128")  # level 2 before DrQ, with only the batch changed
     assert (old2.agent.batch_size, old2.agent.augment, old2.agent.aux_state_weight) == (128, None, 0.0)
     # 2026-12-24: level 2's preset took the auxiliary state loss; the DrQ runs before it pin it off
@@ -213,9 +219,8 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     want["total_steps"], want["agent"]["exploration_fraction"], want["checkpoint"]["save_replay"] = 200_000, 0.2, True
     assert long2 == want and 0.2 * 200_000 == preset2.agent.exploration_fraction * preset2.total_steps
     assert cfg("pix84_level2_aux3").agent.aux_state_weight == 3.0
-    aux4 = OmegaConf.to_container(cfg("pix84_level4_aux1"), resolve=True)
+    aux4 = OmegaConf.to_container(cfg("pix84_level4_aux1"), resolve=True)  # the preset now
     want4 = OmegaConf.to_container(preset, resolve=True)
-    want4["agent"]["aux_state_weight"] = 1.0
     assert aux4 == want4
     # its twin: only the band differs (the state the aux head predicts then hides the goal as well)
     twin4 = OmegaConf.to_container(cfg("pix84_level4_aux1_nocue"), resolve=True)
@@ -285,8 +290,8 @@ def test_behaviour_cloning_takes_overrides_and_scores_held_out_accuracy():
     """ladder_bc's trailing arguments reach the composed preset (here frame skip 2: about twice the
     agent steps of frame skip 4 on the same episodes, or more: the expert playing at the finer rate
 lasts longer on these two), and its accuracy is the fraction of states
-    whose greedy action is the expert's: a network that always answers 'stay' scores the share of
-    'stay' among the expert's actions, exactly."""
+    whose greedy action is the expert's: a network that always answers NOOP (action 0) scores the
+    share of NOOP among the expert's actions, exactly."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from ladder_bc import accuracy, demonstrations
     from ladder_jobs import STATE
@@ -297,8 +302,8 @@ lasts longer on these two), and its accuracy is the fraction of states
     stay = torch.nn.Linear(40, 3)
     torch.nn.init.zeros_(stay.weight)
     with torch.no_grad():
-        stay.bias.copy_(torch.tensor([0.0, 1.0, 0.0]))
-    assert accuracy(stay, skip2[0], skip2[1]) == pytest.approx(float(np.mean(skip2[1] == 1)))
+        stay.bias.copy_(torch.tensor([1.0, 0.0, 0.0]))
+    assert accuracy(stay, skip2[0], skip2[1]) == pytest.approx(float(np.mean(skip2[1] == 0)))
     assert 0.0 < accuracy(stay, skip2[0], skip2[1]) < 1.0
 
 
@@ -505,14 +510,14 @@ def test_collect_with_an_empty_record_option_reads_the_run_directories_only(tmp_
 
 
 def test_the_curves_label_each_group_once_whichever_seeds_were_run(tmp_path):
-    """benchmarks/ladder.curves: a row whose only finished pixel run is seed 2 (level 4's recorded
-    run) still names its group in the legend, and the picture is written."""
+    """benchmarks/ladder.curves: a row whose only finished pixel run is seed 2 (of level 4's pixel
+    row, the preset) still names its group in the legend, and the picture is written."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from ladder import curves
     from ladder_jobs import use_record
 
     use_record(None)
-    run = tmp_path / "pix84_level4_b128shift_s2"
+    run = tmp_path / "pix84_level4_aux1_s2"
     run.mkdir()
     (run / "eval.json").write_text(json.dumps({"history": [{"step": 10_000, "return_mean": -4.0},
                                                             {"step": 20_000, "return_mean": -3.0}]}))
