@@ -200,7 +200,7 @@ def jobs() -> list[Job]:
     out.append(Job("pix84_level2_aux3", "aux", "level2", ("experiment=level2", "agent.aux_state_weight=3.0"),
                    seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 3"))
     out.append(Job("pix84_level4_aux1", "pixels", "level4", ("experiment=level4", *RECIPE3, "agent.aux_state_weight=1.0"),
-                   seeds=(0, 1, 2), note="the level-4 preset with the auxiliary state loss, lambda 1"))
+                   seeds=(0, 1, 2), note="the level-4 preset: DrQ's pairing and the auxiliary state loss"))
     # its twin trained without the band: does the aux run's score come from reading the band?
     out.append(Job("pix84_level4_aux1_nocue", "cue", "level4",
                    ("experiment=level4", *RECIPE3, "agent.aux_state_weight=1.0", "env.kwargs.level.show_goal_cue=false"),
