@@ -12,9 +12,9 @@
 # agent still acts from pixels alone.  The preset before it (DrQ alone, agent.aux_state_weight=0,
 # 34-45 min) scored -3.5 [-4.2, -2.8], and -3.26 to -3.84 on the paired episodes (every aux seed
 # above every one of those); a wrong band cost it 0.5-1.6 points.  Trained without the band
-# (env.kwargs.level.show_goal_cue=false, seeds 0 and 1) the aux preset scores -4.50 / -4.34 on
-# those episodes, 2.0 / 2.4 below the same seed seeing the band: what the aux loss adds is read
-# from the band.
+# (env.kwargs.level.show_goal_cue=false, 3 seeds) the aux preset scores -4.50 / -4.34 / -3.96 on
+# those episodes, 2.0-2.4 below the same seed seeing the band (DrQ alone's twin: -4.06 to -4.18):
+# what the aux loss adds is read from the band.
 # Level 3's recipe: 84x84 frames, reward=sparse, epsilon over the first 40k steps, DrQ's pairing
 # (random shifts with batches of 128).  The preset before it (64x64, reward=potential, 150k steps,
 # batches of 32, seed 0, 24 min): -4.3 / 29% caught, and it ignored the band (wrong band: -4.2);
