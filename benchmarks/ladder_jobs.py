@@ -195,10 +195,10 @@ def jobs() -> list[Job]:
     out.append(Job("pix84_level3_aux1", "aux", "level3", ("experiment=level3", "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-3 preset with the auxiliary state loss, lambda 1"))
     # the aux loss's weight (level 2: lambda 3 against the preset's 1), and the aux loss on level 4,
-    # whose state vector holds the goal (the head must read the band to predict it): 3 seeds above
-    # DrQ's 3 on the paired cue episodes, the level-4 preset since, level 4's pixel row
+    # whose state vector holds the goal (the head must read the band to predict it)
     out.append(Job("pix84_level2_aux3", "aux", "level2", ("experiment=level2", "agent.aux_state_weight=3.0"),
                    seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 3"))
+    # level 4's: 3 seeds above DrQ's 3 on the paired cue episodes, the level-4 preset since, its pixel row
     out.append(Job("pix84_level4_aux1", "pixels", "level4", ("experiment=level4", *RECIPE3, "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-4 preset: DrQ's pairing and the auxiliary state loss"))
     # its twin trained without the band: does the aux run's score come from reading the band?
