@@ -211,6 +211,12 @@ def jobs() -> list[Job]:
     out.append(Job("pix84_level2_aux1_nature", "aux", "level2",
                    ("experiment=level2", "agent.aux_state_weight=1.0", "model=nature_cnn"), seeds=(0, 1, 2),
                    note="the level-2 preset (the aux loss) with the Nature CNN"))
+    # the state vector's biggest lever was the replay ratio (an update every 2 env steps: 0.81 of the
+    # expert on level 2), which from pixels without DrQ's shifts did not help; DrQ's claim is that
+    # the shifts let more updates per frame pay: the aux preset with an update every 2 steps
+    out.append(Job("pix84_level2_aux1_freq2", "aux", "level2",
+                   ("experiment=level2", "agent.aux_state_weight=1.0", "agent.train_freq=2"), seeds=(0, 1, 2),
+                   note="the level-2 preset (the aux loss) with an update every 2 env steps"))
     out.append(Job("pix84_level3_b128shift", "pixels", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))
