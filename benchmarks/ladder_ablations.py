@@ -286,7 +286,7 @@ def level5_diag_table(out: Path, base: dict[str, Any]) -> list[str]:
 
 def aux_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2 from pixels, 100k steps: the preset against the preset with the auxiliary state loss
-    (lambda 1; lambda 3, the Nature CNN and an update every 2 steps in group aux), every 20k steps, and each run's mean of its evaluations from 60k on.  The preset's
+    (lambda 1; lambda 3, the Nature CNN, an update every 2 steps and epsilon over 20k in group aux), every 20k steps, and each run's mean of its evaluations from 60k on.  The preset's
     rows are the first 100k steps of its 200k runs (the same seed and schedule: the 100k runs,
     evaluation for evaluation, whose own run directories are gone)."""
     marks = (20_000, 40_000, 60_000, 80_000, 100_000)
@@ -296,7 +296,8 @@ def aux_table(out: Path, base: dict[str, Any]) -> list[str]:
                         ("pix84_level2_aux1", "with the auxiliary state loss: `agent.aux_state_weight=1.0`"),
                         ("pix84_level2_aux3", "its weight tripled: `agent.aux_state_weight=3.0`"),
                         ("pix84_level2_aux1_nature", "with the Nature CNN: `model=nature_cnn`"),
-                        ("pix84_level2_aux1_freq2", "an update every 2 env steps: `agent.train_freq=2`")):
+                        ("pix84_level2_aux1_freq2", "an update every 2 env steps: `agent.train_freq=2`"),
+                        ("pix84_level2_aux1_eps20k", "epsilon over 20k steps: `agent.exploration_fraction=0.2`")):
         for r, stopped in finished_or_stopped(named[name], out):
             history = [h for h in r["history"] if h["step"] <= 100_000]
             cut = {**r, "history": history, "catch_rate": history[-1]["catch_rate"]}

@@ -217,6 +217,11 @@ def jobs() -> list[Job]:
     out.append(Job("pix84_level2_aux1_freq2", "aux", "level2",
                    ("experiment=level2", "agent.aux_state_weight=1.0", "agent.train_freq=2"), seeds=(0, 1, 2),
                    note="the level-2 preset (the aux loss) with an update every 2 env steps"))
+    # epsilon falls over the first 40% of the preset's steps, 40k of 100k: over 20k instead, so that
+    # more of the replay comes from the greedy policy being learned
+    out.append(Job("pix84_level2_aux1_eps20k", "aux", "level2",
+                   ("experiment=level2", "agent.aux_state_weight=1.0", "agent.exploration_fraction=0.2"),
+                   seeds=(0, 1, 2), note="the level-2 preset (the aux loss) with epsilon over the first 20k steps"))
     out.append(Job("pix84_level3_b128shift", "pixels", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))

@@ -594,6 +594,7 @@ def test_the_aux_table_cuts_the_200k_preset_runs_at_100k_beside_the_aux_runs(tmp
     write("pix84_level2_aux3", 1, [3.0 * i for i in range(10)])
     write("pix84_level2_aux1_nature", 0, [0.5 * i for i in range(10)])
     write("pix84_level2_aux1_freq2", 1, [1.0 + i for i in range(10)])
+    write("pix84_level2_aux1_eps20k", 2, [-1.0 - i for i in range(10)])
     lines = aux_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
     assert lines[2].endswith("| 0 | 1.0 | 3.0 | 5.0 | 7.0 | 9.0 | 9.0 (100k) | 9% | 7.0 |")  # mean of 5..9
     assert lines[3].endswith("| 0 | 2.0 | 6.0 | 10.0 | 14.0 | 18.0 | 18.0 (100k) | 18% | 14.0 |")
@@ -603,5 +604,7 @@ def test_the_aux_table_cuts_the_200k_preset_runs_at_100k_beside_the_aux_runs(tmp
                         "| 4.5 (100k) | 4% | 3.5 |")
     assert lines[6] == ("| an update every 2 env steps: `agent.train_freq=2` | 1 | 2.0 | 4.0 | 6.0 | 8.0 | 10.0 "
                         "| 10.0 (100k) | 10% | 8.0 |")
-    assert lines[7].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 8
+    assert lines[7] == ("| epsilon over 20k steps: `agent.exploration_fraction=0.2` | 2 | -2.0 | -4.0 | -6.0 | -8.0 | -10.0 "
+                        "| -1.0 (10k) | -10% | -8.0 |")
+    assert lines[8].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 9
     assert all(line.count("|") == lines[0].count("|") for line in lines)
