@@ -299,12 +299,12 @@ lasts longer on these two), and its accuracy is the fraction of states
     skip4 = demonstrations(composed("experiment=level2", *STATE), episodes=2, seed=5)[0]
     skip2 = demonstrations(composed("experiment=level2", *STATE, "preprocess.frame_skip=2"), episodes=2, seed=5)
     assert 1.8 < len(skip2[0]) / len(skip4) < 3.0
-    stay = torch.nn.Linear(40, 3)
-    torch.nn.init.zeros_(stay.weight)
+    noop = torch.nn.Linear(40, 3)
+    torch.nn.init.zeros_(noop.weight)
     with torch.no_grad():
-        stay.bias.copy_(torch.tensor([1.0, 0.0, 0.0]))
-    assert accuracy(stay, skip2[0], skip2[1]) == pytest.approx(float(np.mean(skip2[1] == 0)))
-    assert 0.0 < accuracy(stay, skip2[0], skip2[1]) < 1.0
+        noop.bias.copy_(torch.tensor([1.0, 0.0, 0.0]))
+    assert accuracy(noop, skip2[0], skip2[1]) == pytest.approx(float(np.mean(skip2[1] == 0)))
+    assert 0.0 < accuracy(noop, skip2[0], skip2[1]) < 1.0
 
 
 def test_behaviour_cloning_refuses_a_bad_override_in_one_line_before_any_episode():
