@@ -222,6 +222,12 @@ def jobs() -> list[Job]:
     out.append(Job("pix84_level2_aux1_eps20k", "aux", "level2",
                    ("experiment=level2", "agent.aux_state_weight=1.0", "agent.exploration_fraction=0.2"),
                    seeds=(0, 1, 2), note="the level-2 preset (the aux loss) with epsilon over the first 20k steps"))
+    # does the earlier start hold to twice the budget? epsilon over the same first 20k steps (a share
+    # of 0.1 of 200k), against pix84_level2_aux1_long (epsilon over the first 40k)
+    out.append(Job("pix84_level2_aux1_eps20k_long", "long", "level2",
+                   ("experiment=level2", "agent.aux_state_weight=1.0", "total_steps=200000",
+                    "agent.exploration_fraction=0.1"), seeds=(0, 1, 2),
+                   note="the level-2 preset (the aux loss) to 200k steps, epsilon over the first 20k"))
     out.append(Job("pix84_level3_b128shift", "pixels", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))
