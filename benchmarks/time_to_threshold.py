@@ -59,6 +59,12 @@ VARIANTS: dict[str, list[str]] = {
     # the split with the actor stepping 4 envs (one batched forward for them; train_freq counts env
     # steps, so the updates per env step stay the same)
     "ours_split_envs4": ["agent.actor_learner=true", "num_envs=4"],
+    # half the updates per env step (an update every 8 env steps): the split is bound by its
+    # learner, so this is what would make it faster per env step, if it learns as well per env step
+    "ours_tf8": ["agent.actor_learner=false", "agent.train_freq=8"],
+    "ours_split_tf8": ["agent.actor_learner=true", "agent.train_freq=8"],
+    # SB3 given the same lever (its updates are the same share of its time)
+    "sb3_mainjob_t2_tf8": [*SB3_MAINJOB, "torch_threads=2", "agent.train_freq=8"],
 }
 
 

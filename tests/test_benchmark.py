@@ -107,9 +107,11 @@ def test_every_time_to_threshold_variant_composes_and_a_variant_may_change_a_com
             cfg = compose_config([o for o in overrides if not o.startswith("hydra.")])
             assert (cfg.seed, cfg.total_steps, cfg.eval.video) == (1, 123, False)
             threads[task, variant] = cfg.torch_threads
+            assert cfg.agent.train_freq == (8 if variant.endswith("_tf8") else 4 if task == "level1" else cfg.agent.train_freq)
     # COMMON pins one thread; the SB3 two-thread variant comes after it and wins
-    assert threads["level1", "sb3_mainjob_t2"] == 2 and threads["level1", "sb3_mainjob"] == 1
-    assert {n for (_, v), n in threads.items() if v != "sb3_mainjob_t2"} == {1}
+    assert threads["level1", "sb3_mainjob_t2"] == threads["level1", "sb3_mainjob_t2_tf8"] == 2
+    assert threads["level1", "sb3_mainjob"] == 1
+    assert {n for (_, v), n in threads.items() if "_t2" not in v} == {1}
 
 
 def test_the_layer_split_counts_the_same_flops_as_the_whole_update_and_feeds_each_layer_its_input():
