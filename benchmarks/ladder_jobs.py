@@ -228,6 +228,9 @@ def jobs() -> list[Job]:
                    ("experiment=level2", "agent.aux_state_weight=1.0", "total_steps=200000",
                     "agent.exploration_fraction=0.1"), seeds=(0, 1, 2),
                    note="the level-2 preset (the aux loss) to 200k steps, epsilon over the first 20k"))
+    # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
+    out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
+                   seeds=(0, 1, 2), note="the level-3 preset with epsilon over the first 20k steps"))
     out.append(Job("pix84_level3_b128shift", "pixels", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))
