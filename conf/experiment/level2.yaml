@@ -18,8 +18,9 @@
 # model=nature_cnn (seeds 0, 1, 94-99 min each): 8.3 / 9.5 at 100k (means at 60k-100k 6.4 / 8.7),
 # what small_cnn reaches in 200k steps, in about the same time of a core; the preset keeps small_cnn.
 # agent.train_freq=2 (seeds 0, 1, 90 min each): level with train_freq 4 (means at 60k-100k 6.0 / 6.0).
-# agent.exploration_fraction=0.2 (epsilon over 20k steps; seeds 0, 1): 3.9-5.4 already at 40k-50k (the
-# preset: 0.1-3.8), then flat; level at 100k (means at 60k-100k 6.3 / 6.8, finals 6.6 / 8.4).
+# agent.exploration_fraction=0.2 (epsilon over 20k steps; seeds 0, 1, 2): means at 30k-60k 3.7-4.3
+# (the preset: 1.2-1.9), then flat; level at 100k (means at 60k-100k 6.3 / 6.8 / 6.4, finals
+# 6.6 [5.6, 8.4]) and, to 200k with epsilon over the same 20k (seed 0), at 200k (mean at 160k-200k 9.4).
 # DrQ's pairing (Kostrikov et al. 2021): each sampled frame shifted by up to 4 pixels
 # (agent.augment=random_shift) and batches of 128.  The preset with batches of 32 and no shifts
 # (and no aux loss) scored 0.7 [-1.3, 0.8] (53% caught) at 100k in 25-31 min; every DrQ seed ended
