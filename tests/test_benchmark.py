@@ -100,18 +100,21 @@ def test_every_time_to_threshold_variant_composes_and_a_variant_may_change_a_com
     from benchmarks import time_to_threshold as t2t
     from orbcatch.config.compose import compose_config
 
-    threads = {}
+    threads, freqs = {}, {}
     for task in t2t.TASKS:
         for variant in t2t.VARIANTS:
             overrides = t2t.run_overrides(task, variant, 1, ["total_steps=123"], tmp_path / variant)
             cfg = compose_config([o for o in overrides if not o.startswith("hydra.")])
             assert (cfg.seed, cfg.total_steps, cfg.eval.video) == (1, 123, False)
             threads[task, variant] = cfg.torch_threads
-            assert cfg.agent.train_freq == (8 if variant.endswith("_tf8") else 4 if task == "level1" else cfg.agent.train_freq)
+            freqs[task, variant] = cfg.agent.train_freq
     # COMMON pins one thread; the SB3 two-thread variant comes after it and wins
     assert threads["level1", "sb3_mainjob_t2"] == threads["level1", "sb3_mainjob_t2_tf8"] == 2
     assert threads["level1", "sb3_mainjob"] == 1
     assert {n for (_, v), n in threads.items() if "_t2" not in v} == {1}
+    # the _tf8 variants, and only they, update every 8 env steps (the main job: every 4)
+    assert {v for (t, v), f in freqs.items() if t == "level1" and f == 8} == {"ours_tf8", "ours_split_tf8", "sb3_mainjob_t2_tf8"}
+    assert freqs["level1", "ours"] == freqs["level1", "ours_split"] == 4
 
 
 def test_the_layer_split_counts_the_same_flops_as_the_whole_update_and_feeds_each_layer_its_input():
