@@ -6,6 +6,8 @@
 # to the expert's level.  Level 2's recipe (84x84 frames, reward=sparse, epsilon over the first 40k
 # steps, DrQ's pairing: random shifts with batches of 128).  Without the shifts, batches of 32 (the
 # preset before, 22-26 min): -2.5 [-2.7, 0.7], 43% caught; every DrQ seed ended above every one of its seeds.
+# agent.exploration_fraction=0.2 (epsilon over 20k steps, level 2's earlier start; seeds 0, 1, 2): 5.0 [5.0, 6.4],
+# level with epsilon over 40k (means at 60k/80k/100k 7.4 / 4.7 / 2.7 against 4.3 / 4.1 / 2.7), not earlier.
 # From the state vector: 13.9 / 80% in 60k steps with agent.train_freq=2 (agent.augment=null: no frames to shift).
 # Reproduce: python train.py experiment=level3 (add torch_threads=1 agent.actor_learner=false to match).
 defaults:
