@@ -228,6 +228,19 @@ def jobs() -> list[Job]:
                    ("experiment=level2", "agent.aux_state_weight=1.0", "total_steps=200000",
                     "agent.exploration_fraction=0.1"), seeds=(0, 1, 2),
                    note="the level-2 preset (the aux loss) to 200k steps, epsilon over the first 20k"))
+    # cloning gains from frame skip 2 (6.8 to 8.6; docs/ladder.md, "Behaviour cloning"): the aux preset
+    # with a decision every 2 frames, for the same game time (200k agent steps = the preset's 100k at
+    # frame skip 4) and epsilon over the same game time (0.4 of 200k = 80k agent steps); gamma, the
+    # replay memory, the target interval and train_freq stay in agent steps
+    out.append(Job("pix84_level2_aux1_fs2", "long", "level2",
+                   ("experiment=level2", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
+                    "total_steps=200000"), seeds=(0, 1, 2),
+                   note="the level-2 preset (the aux loss) at frame skip 2, the same game time"))
+    # level 2's preset went from 0.37 to 0.56 of the expert with a second 100k steps: the level-3
+    # preset to 200k, epsilon over the same first 40k steps (its first 100k are the 100k run's)
+    out.append(Job("pix84_level3_long", "long", "level3",
+                   ("experiment=level3", "total_steps=200000", "agent.exploration_fraction=0.2"), seeds=(0, 1, 2),
+                   note="the level-3 preset to 200k steps"))
     # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
     out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
                    seeds=(0, 1, 2), note="the level-3 preset with epsilon over the first 20k steps"))
