@@ -110,7 +110,7 @@ def reward_table(out: Path, base: dict[str, Any]) -> list[str]:
     return lines
 
 
-def _score_row(label: str, r: dict[str, Any], marks: tuple[int, ...]) -> str:
+def score_row(label: str, r: dict[str, Any], marks: tuple[int, ...]) -> str:
     at = {h["step"]: h for h in r["history"]}
     best = max(r["history"], key=lambda h: h["return_mean"])
     cells = " | ".join(f"{at[m]['return_mean']:.1f}" if m in at else "" for m in marks)
@@ -126,7 +126,7 @@ def baseline_row(base: dict[str, Any], row: str, blanks: int) -> str:
             f"{b.get('expert', {}).get('return_mean', float('nan')):.1f} |" + " |" * blanks)
 
 
-def _header(first: str, marks: tuple[int, ...], extra: str | None = None) -> list[str]:
+def seed_header(first: str, marks: tuple[int, ...], extra: str | None = None) -> list[str]:
     """A per-seed table's two header lines: the marks, best and last catch rate (and ``extra``)."""
     more = ("", "") if extra is None else (f" {extra} |", "---|")
     return [f"| {first} | seed | " + " | ".join(f"at {m // 1000}k" for m in marks) + " | best (step) | good caught, last |"
@@ -145,11 +145,11 @@ def state_diag_table(out: Path, base: dict[str, Any]) -> list[str]:
     (group statediag), every evaluation's game score; then each setting's mean over its seeds
     of the evaluations from 30k on (the part of the curve after epsilon's fall)."""
     marks = (10_000, 20_000, 30_000, 40_000, 50_000, 60_000)
-    lines, late = _header("level 2, state vector, 60k steps", marks), {}
+    lines, late = seed_header("level 2, state vector, 60k steps", marks), {}
     for job in (j for j in jobs() if j.group == "statediag"):
         label = job.note + (f": `{job.extra['change']}`" if job.extra["change"] else "")
         for r in finished(job, out):
-            lines.append(_score_row(label, r, marks))
+            lines.append(score_row(label, r, marks))
             late.setdefault(label, []).append(late_mean(r))
     exp = base.get("level2", {}).get("expert", {}).get("return_mean")
     lines += ["", "| level 2, state vector | seeds | mean of the evaluations at 30k-60k | each seed's |",
@@ -160,47 +160,6 @@ def state_diag_table(out: Path, base: dict[str, Any]) -> list[str]:
                      f"| {', '.join(f'{m:.1f}' for m in means)} |")
     if exp is not None:
         lines.append(f"| scripted expert | | {exp:.1f} | |")
-    return lines
-
-
-def long_table(out: Path, base: dict[str, Any]) -> list[str]:
-    """The level-2 preset run 2.5x longer (epsilon over the same 40k steps), beside its 100k runs."""
-    marks = (40_000, 80_000, 100_000, 150_000, 200_000, 250_000)
-    lines = _header("level 2, pixels, the preset (84x84)", marks)
-    named = {j.name: j for j in jobs()}
-    for r in finished(named["pixabl_level2_res84"], out):
-        lines.append(_score_row("100k (the preset's runs)", r, marks))
-    for r in finished(named["pix84_level2_long"], out):
-        lines.append(_score_row("250k", r, marks))
-    return lines
-
-
-LONG_MARKS = (50_000, 100_000, 120_000, 140_000, 160_000, 180_000, 200_000)
-
-
-def drq_long_table(out: Path, base: dict[str, Any]) -> list[str]:
-    """Level 2's DrQ preset to 200k steps (epsilon over the same first 40k) beside its 100k runs."""
-    lines = _header("level 2, pixels, the preset (DrQ's pairing)", LONG_MARKS)
-    named = {j.name: j for j in jobs()}
-    for name, label in (("pix84_level2_b128shift", "100k (the preset's runs)"), ("pix84_level2_b128shift_long", "200k")):
-        for r, stopped in finished_or_stopped(named[name], out):
-            lines.append(_score_row(label + stopped, r, LONG_MARKS))
-    lines.append(baseline_row(base, "level2", len(LONG_MARKS) + 1))
-    return lines
-
-
-def aux_long_table(out: Path, base: dict[str, Any]) -> list[str]:
-    """Level 2 to 200k steps, with the auxiliary state loss (the preset's) and without it (DrQ's
-    pairing alone), each run with the mean of its last five evaluations (160k-200k)."""
-    lines = _header("level 2, pixels, 200k steps", LONG_MARKS, "mean at 160k-200k")
-    named = {j.name: j for j in jobs()}
-    for name, label in (("pix84_level2_b128shift_long", "DrQ's pairing, no aux loss"),
-                        ("pix84_level2_aux1_long", "with the aux loss (the preset)"),
-                        ("pix84_level2_aux1_eps20k_long", "the aux loss, epsilon over 20k: `agent.exploration_fraction=0.1`")):
-        for r, stopped in finished_or_stopped(named[name], out):
-            late = late_mean(r, 160_000)
-            lines.append(f"{_score_row(label + stopped, r, LONG_MARKS)} {'' if late is None else f'{late:.1f}'} |")
-    lines.append(baseline_row(base, "level2", len(LONG_MARKS) + 2))
     return lines
 
 
@@ -221,14 +180,14 @@ def pixel_replay_table(out: Path, base: dict[str, Any]) -> list[str]:
     against the 84x84 preset's three runs before DrQ's pairing, every 10k steps.  A run stopped early (SIGTERM) is read from
     its TensorBoard events and says where it stopped."""
     marks = tuple(range(10_000, 100_001, 10_000))
-    lines = _header("level 2, pixels, 84x84, `reward=sparse`", marks)
+    lines = seed_header("level 2, pixels, 84x84, `reward=sparse`", marks)
     named = {j.name: j for j in jobs()}
     for r in finished(named["pixabl_level2_res84"], out):
-        lines.append(_score_row("the preset before DrQ", r, marks))
+        lines.append(score_row("the preset before DrQ", r, marks))
     for name in ("pix84_level2_freq1", "pix84_level2_batch128"):  # DrQ's pairing: drq_table
         job = named[name]
         for r, stopped in finished_or_stopped(job, out):
-            lines.append(_score_row(f"{job.note}: `{' '.join(job.overrides[1:])}`{stopped}", r, marks))
+            lines.append(score_row(f"{job.note}: `{' '.join(job.overrides[1:])}`{stopped}", r, marks))
     return lines
 
 
@@ -252,12 +211,12 @@ def drq_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2 from pixels to 100k steps: DrQ's pairing (random shifts, batches of 128) against the
     preset's three runs (batches of 32, no shifts), every 20k steps, with each run's wall-clock."""
     marks = (20_000, 40_000, 60_000, 80_000, 100_000)
-    lines = _header("level 2, pixels, 84x84, `reward=sparse`, 100k steps", marks, "wall-clock")
+    lines = seed_header("level 2, pixels, 84x84, `reward=sparse`, 100k steps", marks, "wall-clock")
     named = {j.name: j for j in jobs()}
     for name, label in (("pixabl_level2_res84", "the preset before DrQ (batches of 32, no shifts)"),
                         ("pix84_level2_b128shift", "DrQ: `agent.batch_size=128 agent.augment=random_shift`")):
         for r in finished(named[name], out):
-            lines.append(f"{_score_row(label, r, marks)} {r['wall_seconds'] / 60:.1f} min |")
+            lines.append(f"{score_row(label, r, marks)} {r['wall_seconds'] / 60:.1f} min |")
     lines.append(baseline_row(base, "level2", len(marks) + 2))
     return lines
 
@@ -291,7 +250,7 @@ def aux_table(out: Path, base: dict[str, Any]) -> list[str]:
     rows are the first 100k steps of its 200k runs (the same seed and schedule: the 100k runs,
     evaluation for evaluation, whose own run directories are gone)."""
     marks = (20_000, 40_000, 60_000, 80_000, 100_000)
-    lines = _header("level 2, pixels, 100k steps", marks, "mean at 60k-100k")
+    lines = seed_header("level 2, pixels, 100k steps", marks, "mean at 60k-100k")
     named = {j.name: j for j in jobs()}
     for name, label in (("pix84_level2_b128shift_long", "the preset (DrQ's pairing; its 200k runs' first 100k)"),
                         ("pix84_level2_aux1", "with the auxiliary state loss: `agent.aux_state_weight=1.0`"),
@@ -303,6 +262,6 @@ def aux_table(out: Path, base: dict[str, Any]) -> list[str]:
             history = [h for h in r["history"] if h["step"] <= 100_000]
             cut = {**r, "history": history, "catch_rate": history[-1]["catch_rate"]}
             late = late_mean(cut, 60_000)
-            lines.append(f"{_score_row(label + stopped, cut, marks)} {'' if late is None else f'{late:.1f}'} |")
+            lines.append(f"{score_row(label + stopped, cut, marks)} {'' if late is None else f'{late:.1f}'} |")
     lines.append(baseline_row(base, "level2", len(marks) + 2))
     return lines

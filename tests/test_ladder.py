@@ -403,10 +403,10 @@ def _write_scores(out, name, seed, scores, rate):
 
 
 def test_the_drq_long_table_sets_the_200k_run_beside_the_100k_runs(tmp_path):
-    """benchmarks/ladder_ablations.drq_long_table: the 200k run's evaluations at 50k-200k, its best
+    """benchmarks/ladder_long.drq_long_table: the 200k run's evaluations at 50k-200k, its best
     evaluation and last catch rate, under the 100k runs' rows (empty cells past 100k)."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from ladder_ablations import drq_long_table
+    from ladder_long import drq_long_table
 
     write = partial(_write_scores, tmp_path)
     write("pix84_level2_b128shift", 1, [float(i) for i in range(10)], 0.68)
@@ -418,10 +418,10 @@ def test_the_drq_long_table_sets_the_200k_run_beside_the_100k_runs(tmp_path):
 
 
 def test_the_aux_long_table_sets_each_200k_run_with_its_mean_over_160k_to_200k(tmp_path):
-    """benchmarks/ladder_ablations.aux_long_table: the 200k runs with and without the aux loss,
+    """benchmarks/ladder_long.aux_long_table: the 200k runs with and without the aux loss,
     the mean of each run's evaluations from 160k on in the last column."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from ladder_ablations import aux_long_table
+    from ladder_long import aux_long_table
 
     write = partial(_write_scores, tmp_path)
     write("pix84_level2_b128shift_long", 0, [float(i) for i in range(20)], 0.70)
@@ -434,6 +434,38 @@ def test_the_aux_long_table_sets_each_200k_run_with_its_mean_over_160k_to_200k(t
     assert lines[4] == ("| the aux loss, epsilon over 20k: `agent.exploration_fraction=0.1` | 2 | 16.0 | 11.0 | 9.0 | 7.0 "
                         "| 5.0 | 3.0 | 1.0 | 20.0 (10k) | 60% | 3.0 |")
     assert lines[5].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 6
+
+
+def test_the_frame_skip_table_puts_frame_skip_2_evaluations_at_the_same_game_time(tmp_path):
+    """benchmarks/ladder_long.frame_skip_table: a frame-skip-2 run's evaluation after N agent steps
+    sits in the column of N / 2 steps at frame skip 4 (the same frames of game time), and its mean
+    from 60k on covers its agent steps 120k-200k."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_long import frame_skip_table
+
+    write = partial(_write_scores, tmp_path)
+    write("pix84_level2_aux1", 0, [float(i) for i in range(10)], 0.70)
+    write("pix84_level2_aux1_fs2", 1, [float(i) for i in range(20)], 0.80)  # agent steps 10k ... 200k
+    lines = frame_skip_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
+    assert lines[2] == "| frame skip 4 (the preset, 100k agent steps) | 0 | 1.0 | 3.0 | 5.0 | 7.0 | 9.0 | 9.0 (100k) | 70% | 7.0 |"
+    assert lines[3] == ("| frame skip 2: `preprocess.frame_skip=2 total_steps=200000` | 1 | 3.0 | 7.0 | 11.0 | 15.0 "
+                        "| 19.0 | 19.0 (100k) | 80% | 15.0 |")
+    assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
+
+
+def test_the_level3_long_table_gives_the_200k_run_its_late_mean_and_the_100k_runs_none(tmp_path):
+    """benchmarks/ladder_long.level3_long_table: the 100k runs' cells past 100k and their late mean
+    are blank; the 200k run's last five evaluations give its mean at 160k-200k."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_long import level3_long_table
+
+    write = partial(_write_scores, tmp_path)
+    write("pix84_level3_b128shift", 0, [float(i) for i in range(10)], 0.68)
+    write("pix84_level3_long", 0, [float(i) + 0.5 for i in range(20)], 0.75)
+    lines = level3_long_table(tmp_path, {"level3": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 24.0}}})
+    assert lines[2] == "| 100k (the preset's runs) | 0 | 4.0 | 9.0 |  |  |  |  |  | 9.0 (100k) | 68% |  |"
+    assert lines[3] == "| 200k | 0 | 4.5 | 9.5 | 11.5 | 13.5 | 15.5 | 17.5 | 19.5 | 19.5 (200k) | 75% | 17.5 |"
+    assert lines[4].startswith("| random / scripted expert | | -4.9 / 24.0 |") and len(lines) == 5
 
 
 def test_the_recipe_table_puts_a_levels_recipes_side_by_side_at_the_same_steps(tmp_path):
@@ -561,13 +593,13 @@ def test_the_level5_diagnostics_take_back_one_change_each_and_are_read_against_t
 
 
 def test_a_200k_run_stopped_early_is_read_from_its_tensorboard_events_and_says_where_it_stopped(tmp_path):
-    """benchmarks/ladder_ablations.drq_long_table via finished_or_stopped: a run killed before its
+    """benchmarks/ladder_long.drq_long_table via finished_or_stopped: a run killed before its
     eval.json (SIGTERM) still gives its evaluations, from the run's tb/ events."""
     from torch.utils.tensorboard import SummaryWriter
 
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from ladder_ablations import drq_long_table
     from ladder_jobs import use_record
+    from ladder_long import drq_long_table
 
     use_record(None)
     writer = SummaryWriter(str(tmp_path / "pix84_level2_b128shift_long_s2" / "tb"))
