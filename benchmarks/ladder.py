@@ -58,7 +58,7 @@ from ladder_jobs import (  # noqa: E402
     save_record,
     use_record,
 )
-from ladder_long import aux_long_table, drq_long_table, frame_skip_table, level3_long_table, long_table  # noqa: E402
+from ladder_long import aux_long_table, drq_long_table, frame_skip_table, long_table  # noqa: E402
 
 
 def run(groups: list[str], out: Path, only: list[str] | None = None) -> None:
@@ -232,7 +232,6 @@ def collect(out: Path, images: Path) -> str:
             "## The aux preset of level 2 to 200k steps", *aux_long_table(out, base), "",
             "## The aux preset of level 2 at frame skip 2, the same game time", *frame_skip_table(out, base), "",
             "## Level 3 with level 2's 84x84 recipe", *recipe_table(out, base, "level3", LEVEL3_RECIPES), "",
-            "## Level 3's preset to 200k steps", *level3_long_table(out, base), "",
             "## Levels 5 and the 2x arena with level 3's recipe",
             *recipe_table(out, base, "level5", WIDE_RECIPES["level5"]), "",
             *recipe_table(out, base, "arena2x", WIDE_RECIPES["arena2x"]), "",

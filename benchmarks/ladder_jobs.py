@@ -236,11 +236,6 @@ def jobs() -> list[Job]:
                    ("experiment=level2", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
                     "total_steps=200000"), seeds=(0, 1, 2),
                    note="the level-2 preset (the aux loss) at frame skip 2, the same game time"))
-    # level 2's preset went from 0.37 to 0.56 of the expert with a second 100k steps: the level-3
-    # preset to 200k, epsilon over the same first 40k steps (its first 100k are the 100k run's)
-    out.append(Job("pix84_level3_long", "long", "level3",
-                   ("experiment=level3", "total_steps=200000", "agent.exploration_fraction=0.2"), seeds=(0, 1, 2),
-                   note="the level-3 preset to 200k steps"))
     # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
     out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
                    seeds=(0, 1, 2), note="the level-3 preset with epsilon over the first 20k steps"))

@@ -3,8 +3,7 @@ past its budget, or at a finer control rate for the same game time, beside its o
 
 * ``long_table``, ``drq_long_table``, ``aux_long_table``: level 2's presets to 200k-250k steps;
 * ``frame_skip_table``: level 2's aux preset with a decision every 2 frames instead of 4, its
-  evaluations put at the same game time (agent steps x frame skip / 4);
-* ``level3_long_table``: level 3's preset to 200k steps.
+  evaluations put at the same game time (agent steps x frame skip / 4).
 """
 
 from __future__ import annotations
@@ -81,15 +80,3 @@ def frame_skip_table(out: Path, base: dict[str, Any]) -> list[str]:
     lines.append(baseline_row(base, "level2", len(marks) + 2))
     return lines
 
-
-def level3_long_table(out: Path, base: dict[str, Any]) -> list[str]:
-    """Level 3's preset to 200k steps (epsilon over the same first 40k) beside its 100k runs, each
-    run with the mean of its last five evaluations (160k-200k)."""
-    lines = seed_header("level 3, pixels, the preset (DrQ's pairing)", LONG_MARKS, "mean at 160k-200k")
-    named = {j.name: j for j in jobs()}
-    for name, label in (("pix84_level3_b128shift", "100k (the preset's runs)"), ("pix84_level3_long", "200k")):
-        for r, stopped in finished_or_stopped(named[name], out):
-            late = late_mean(r, 160_000) if r["history"][-1]["step"] >= 200_000 else None
-            lines.append(f"{score_row(label + stopped, r, LONG_MARKS)} {'' if late is None else f'{late:.1f}'} |")
-    lines.append(baseline_row(base, "level3", len(LONG_MARKS) + 2))
-    return lines

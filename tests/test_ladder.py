@@ -453,21 +453,6 @@ def test_the_frame_skip_table_puts_frame_skip_2_evaluations_at_the_same_game_tim
     assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
 
 
-def test_the_level3_long_table_gives_the_200k_run_its_late_mean_and_the_100k_runs_none(tmp_path):
-    """benchmarks/ladder_long.level3_long_table: the 100k runs' cells past 100k and their late mean
-    are blank; the 200k run's last five evaluations give its mean at 160k-200k."""
-    sys.path.insert(0, str(ROOT / "benchmarks"))
-    from ladder_long import level3_long_table
-
-    write = partial(_write_scores, tmp_path)
-    write("pix84_level3_b128shift", 0, [float(i) for i in range(10)], 0.68)
-    write("pix84_level3_long", 0, [float(i) + 0.5 for i in range(20)], 0.75)
-    lines = level3_long_table(tmp_path, {"level3": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 24.0}}})
-    assert lines[2] == "| 100k (the preset's runs) | 0 | 4.0 | 9.0 |  |  |  |  |  | 9.0 (100k) | 68% |  |"
-    assert lines[3] == "| 200k | 0 | 4.5 | 9.5 | 11.5 | 13.5 | 15.5 | 17.5 | 19.5 | 19.5 (200k) | 75% | 17.5 |"
-    assert lines[4].startswith("| random / scripted expert | | -4.9 / 24.0 |") and len(lines) == 5
-
-
 def test_the_recipe_table_puts_a_levels_recipes_side_by_side_at_the_same_steps(tmp_path):
     """benchmarks/ladder.recipe_table (levels 3, 5 and the arena): one line per finished run of each
     recipe, game score / good caught at 20k ... 100k steps (blank where a run stopped earlier)."""
