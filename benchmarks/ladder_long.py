@@ -45,12 +45,14 @@ def drq_long_table(out: Path, base: dict[str, Any]) -> list[str]:
 
 def aux_long_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2 to 200k steps, with the auxiliary state loss (the preset's) and without it (DrQ's
-    pairing alone), each run with the mean of its last five evaluations (160k-200k)."""
+    pairing alone), and at frame skip 2 (200k agent steps and updates in half the frames), each run
+    with the mean of its evaluations from 160k on."""
     lines = seed_header("level 2, pixels, 200k steps", LONG_MARKS, "mean at 160k-200k")
     named = {j.name: j for j in jobs()}
     for name, label in (("pix84_level2_b128shift_long", "DrQ's pairing, no aux loss"),
                         ("pix84_level2_aux1_long", "with the aux loss (the preset)"),
-                        ("pix84_level2_aux1_eps20k_long", "the aux loss, epsilon over 20k: `agent.exploration_fraction=0.1`")):
+                        ("pix84_level2_aux1_eps20k_long", "the aux loss, epsilon over 20k: `agent.exploration_fraction=0.1`"),
+                        ("pix84_level2_aux1_fs2", "the aux loss at frame skip 2 (the same updates, half the game time)")):
         for r, stopped in finished_or_stopped(named[name], out):
             late = late_mean(r, 160_000)
             lines.append(f"{score_row(label + stopped, r, LONG_MARKS)} {'' if late is None else f'{late:.1f}'} |")

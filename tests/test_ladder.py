@@ -427,13 +427,16 @@ def test_the_aux_long_table_sets_each_200k_run_with_its_mean_over_160k_to_200k(t
     write("pix84_level2_b128shift_long", 0, [float(i) for i in range(20)], 0.70)
     write("pix84_level2_aux1_long", 0, [float(i) + 1.5 for i in range(20)], 0.80)
     write("pix84_level2_aux1_eps20k_long", 2, [20.0 - i for i in range(20)], 0.60)  # falling: best is the first
+    write("pix84_level2_aux1_fs2", 1, [float(i) + 0.5 for i in range(20)], 0.75)  # counted in agent steps here
     lines = aux_long_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
     assert lines[2] == "| DrQ's pairing, no aux loss | 0 | 4.0 | 9.0 | 11.0 | 13.0 | 15.0 | 17.0 | 19.0 | 19.0 (200k) | 70% | 17.0 |"
     assert lines[3] == ("| with the aux loss (the preset) | 0 | 5.5 | 10.5 | 12.5 | 14.5 | 16.5 | 18.5 | 20.5 | 20.5 (200k) "
                         "| 80% | 18.5 |")
     assert lines[4] == ("| the aux loss, epsilon over 20k: `agent.exploration_fraction=0.1` | 2 | 16.0 | 11.0 | 9.0 | 7.0 "
                         "| 5.0 | 3.0 | 1.0 | 20.0 (10k) | 60% | 3.0 |")
-    assert lines[5].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 6
+    assert lines[5] == ("| the aux loss at frame skip 2 (the same updates, half the game time) | 1 | 4.5 | 9.5 | 11.5 | 13.5 "
+                        "| 15.5 | 17.5 | 19.5 | 19.5 (200k) | 75% | 17.5 |")
+    assert lines[6].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 7
 
 
 def test_the_frame_skip_table_puts_frame_skip_2_evaluations_at_the_same_game_time(tmp_path):
