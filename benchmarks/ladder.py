@@ -203,7 +203,9 @@ LEVEL3_RECIPES = (
     ("pix84_level3", "84x84, `reward=sparse`, epsilon over 40k, batches of 32 (the preset before DrQ)"),
     ("pix84_level3_b128shift", "DrQ's pairing: `agent.batch_size=128 agent.augment=random_shift` (the preset now)"),
     ("pix84_level3_aux1", "the preset with the auxiliary state loss: `agent.aux_state_weight=1.0`"),
-    ("pix84_level3_eps20k", "the preset with epsilon over 20k steps: `agent.exploration_fraction=0.2`"))
+    ("pix84_level3_eps20k", "the preset with epsilon over 20k steps: `agent.exploration_fraction=0.2`"),
+    ("pix84_level3_fs2", "frame skip 2, epsilon over 80k: `preprocess.frame_skip=2 agent.exploration_fraction=0.8` "
+                         "(agent steps: 100k is 50k steps of game time)"))
 DRQ = "84x84, `reward=sparse`, 100k steps, epsilon over 40k, DrQ's pairing (level 3's recipe)"
 WIDE_RECIPES = {row: ((f"pix_{row}", "64x64, `reward=potential` (the preset)"), (f"pix84_{row}_b128shift", DRQ))
                 for row in ("level5", "arena2x")}

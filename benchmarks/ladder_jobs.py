@@ -236,6 +236,12 @@ def jobs() -> list[Job]:
                    ("experiment=level2", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
                     "total_steps=200000"), seeds=(0, 1, 2),
                    note="the level-2 preset (the aux loss) at frame skip 2, the same game time"))
+    # frame skip 2 on level 3: the level-3 preset with a decision every 2 frames, 100k agent steps (half
+    # the preset's game time, about its wall-clock) and epsilon over 80k agent steps, the schedule of
+    # the level-2 run above (the same game time as the presets' 40k steps)
+    out.append(Job("pix84_level3_fs2", "long", "level3",
+                   ("experiment=level3", "preprocess.frame_skip=2", "agent.exploration_fraction=0.8"), seeds=(0, 1, 2),
+                   note="the level-3 preset at frame skip 2, 100k agent steps"))
     # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
     out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
                    seeds=(0, 1, 2), note="the level-3 preset with epsilon over the first 20k steps"))
