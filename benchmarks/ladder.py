@@ -89,8 +89,9 @@ def baselines(out: Path) -> dict[str, Any]:
     cache = out / "baselines.json"
     cached = load(cache) or {}
     for job in jobs():
-        key = job.row if job.group == "pixels" else job.name
-        if job.group not in ("pixels", "ablation", "level5diag") or key in cached:
+        skip2 = "preprocess.frame_skip=2" in job.overrides  # the expert at another control rate: its own key
+        key = job.row if job.group == "pixels" and not skip2 else job.name
+        if (job.group not in ("pixels", "ablation", "level5diag") and not skip2) or key in cached:
             continue
         cfg = compose(job.overrides)
         level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
@@ -109,7 +110,7 @@ def ladder_table(out: Path, base: dict[str, Any], group: str, also: dict[str, st
              "| random | expert | DQN / expert | (DQN - random) / (expert - random) |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in (r for r in ROWS if r in by_row):
-        runs, b = finished(by_row[row], out), base.get(row, {})
+        runs, b = finished(by_row[row], out), base.get(by_row[row].name, base.get(row, {}))  # (own key: frame skip 2)
         scores = [r["return_mean"] for r in runs]
         rnd, exp = b.get("random", {}).get("return_mean"), b.get("expert", {}).get("return_mean")
         frac = [s / exp for s in scores] if exp else []

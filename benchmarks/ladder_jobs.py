@@ -232,7 +232,7 @@ def jobs() -> list[Job]:
     # with a decision every 2 frames, for the same game time (200k agent steps = the preset's 100k at
     # frame skip 4) and epsilon over the same game time (0.4 of 200k = 80k agent steps); gamma, the
     # replay memory, the target interval and train_freq stay in agent steps
-    out.append(Job("pix84_level2_aux1_fs2", "long", "level2",
+    out.append(Job("pix84_level2_aux1_fs2", "pixels", "level2",
                    ("experiment=level2", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
                     "total_steps=200000"), seeds=(0, 1, 2),
                    note="the level-2 preset (the aux loss) at frame skip 2, the same game time"))
@@ -286,7 +286,7 @@ def jobs() -> list[Job]:
                                 "level 4's orbs (3, every 12 steps)")):
         out.append(Job(f"diag5_{name}", "level5diag", "level5", (*state5, *change), seeds=(0, 1),
                        note=note, extra={"change": " ".join(change)}))
-    out = [_pin_aux(j) for j in out]
+    out = [_pin_level2_fs4(_pin_aux(j)) for j in out]
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),
@@ -299,6 +299,16 @@ def _pin_aux(job: Job) -> Job:
     if not {"experiment=level2", "experiment=level4"} & set(job.overrides) or any(o.startswith("agent.aux_state_weight=") for o in job.overrides):
         return job
     return replace(job, overrides=(*job.overrides, NO_AUX))
+
+
+def _pin_level2_fs4(job: Job) -> Job:
+    """A level-2 job that does not set the frame skip or the budget runs at the preset's before it took
+    frame skip 2 (2026-12-24): a decision every 4 frames, 100k steps."""
+    if "experiment=level2" not in job.overrides:
+        return job
+    pins = [pin for key, pin in (("preprocess.frame_skip=", "preprocess.frame_skip=4"), ("total_steps=", "total_steps=100000"))
+            if not any(o.startswith(key) for o in job.overrides)]
+    return replace(job, overrides=(*job.overrides, *pins))
 
 
 def load(path: Path) -> dict[str, Any] | None:

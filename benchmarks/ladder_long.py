@@ -69,16 +69,17 @@ def at_game_time(r: dict[str, Any], frame_skip: int) -> dict[str, Any]:
 def frame_skip_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2's aux preset at frame skip 4 (its 100k runs) and at frame skip 2 (200k agent steps,
     epsilon over the same 40k x 4 frames), every evaluation at the same game time, each run's mean
-    of its evaluations from 60k (x 4 frames) on."""
+    of its evaluations from 60k (x 4 frames) on; random and the expert at each control rate."""
     marks = (20_000, 40_000, 60_000, 80_000, 100_000)
     lines = seed_header("level 2, pixels, the aux preset, game time in steps of 4 frames", marks, "mean at 60k-100k")
     named = {j.name: j for j in jobs()}
-    for name, skip, label in (("pix84_level2_aux1", 4, "frame skip 4 (the preset, 100k agent steps)"),
-                              ("pix84_level2_aux1_fs2", 2, "frame skip 2: `preprocess.frame_skip=2 total_steps=200000`")):
+    for name, skip, label in (("pix84_level2_aux1", 4, "frame skip 4 (the preset before, 100k agent steps)"),
+                              ("pix84_level2_aux1_fs2", 2, "frame skip 2 (the preset now, 200k agent steps)")):
         for r, stopped in finished_or_stopped(named[name], out):
             r = at_game_time(r, skip)
             late = late_mean(r, 60_000)
             lines.append(f"{score_row(label + stopped, r, marks)} {'' if late is None else f'{late:.1f}'} |")
     lines.append(baseline_row(base, "level2", len(marks) + 2))
+    lines.append(baseline_row(base, "pix84_level2_aux1_fs2", len(marks) + 2).replace("scripted expert", "at frame skip 2"))
     return lines
 

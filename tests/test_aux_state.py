@@ -73,10 +73,11 @@ def test_the_stored_target_is_the_state_of_its_own_frame(tmp_path, compose_cfg):
     assert isinstance(agent, AuxStateDQNAgent) and agent.predict_state(memory["frames"][:4, 0][None]).shape == (1, 40)
     # benchmarks/aux_probe.py on the same run: R^2 <= 1 for every entry, the error a real mean
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from aux_probe import probe
+    from aux_probe import ENTRIES, probe
 
-    res = probe(str(tmp_path / "run"), episodes=1)
-    assert res["frames"] > 10 and res["squared error"] > 0 and all(res[k] <= 1 for k in ("basket x", "orb 1 y"))
+    res = probe(str(tmp_path / "run"), episodes=1)  # an entry constant over the episode has no R^2 (a still basket)
+    assert res["frames"] > 10 and res["squared error"] > 0 and "orb 1 y" in res
+    assert all(res[k] <= 1 for k in ENTRIES.values() if k in res)
 
 
 def test_a_stopped_and_resumed_aux_run_is_bit_identical_to_the_straight_run(tmp_path, monkeypatch, compose_cfg):

@@ -22,7 +22,7 @@ from orbcatch.envs.render import ORB_COLOURS
 
 ROOT = Path(__file__).resolve().parents[1]
 PRESETS = {"level2": 2, "level3": 3, "level4": 4, "level5": 5, "arena2x": 2}
-STEPS = {"level2": 100_000, "level3": 100_000, "level4": 100_000, "level5": 50_000, "arena2x": 40_000}
+STEPS = {"level2": 200_000, "level3": 100_000, "level4": 100_000, "level5": 50_000, "arena2x": 40_000}
 TINY = ["total_steps=200", "agent.learning_starts=100", "agent.buffer_size=500", "eval.every_steps=0",
         "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0", "torch_threads=1", "progress=false"]
 
@@ -207,10 +207,18 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert cfg("pix84_level4_b128shift_nocue").agent.aux_state_weight == 0.0
     old2 = cfg("pix84_level2_batch128")  # level 2 before DrQ, with only the batch changed
     assert (old2.agent.batch_size, old2.agent.augment, old2.agent.aux_state_weight) == (128, None, 0.0)
-    # 2026-12-24: level 2's preset took the auxiliary state loss; the DrQ runs before it pin it off
-    new2, preset2 = cfg("pix84_level2_aux1"), compose_config(["experiment=level2", "seed=0"])
+    # 2026-12-24: level 2's preset took the auxiliary state loss; the DrQ runs before it pin it off;
+    # then frame skip 2 for 200k agent steps (the same game time): the runs before pin 4 and 100k
+    fs2, now2 = cfg("pix84_level2_aux1_fs2"), compose_config(["experiment=level2", "seed=0"])
+    assert OmegaConf.to_container(fs2, resolve=True) == OmegaConf.to_container(now2, resolve=True)
+    assert (now2.preprocess.frame_skip, now2.total_steps, now2.agent.exploration_fraction) == (2, 200_000, 0.4)
+    new2 = cfg("pix84_level2_aux1")
+    preset2 = compose_config(["experiment=level2", "preprocess.frame_skip=4", "total_steps=100000", "seed=0"])
     assert OmegaConf.to_container(new2, resolve=True) == OmegaConf.to_container(preset2, resolve=True)
     assert preset2.agent.aux_state_weight == 1.0
+    for name in ("pix84_level2_b128shift", "pix84_level2_aux3", "pix84_level2_aux1_freq2", "abl_level2_one_orb"):
+        assert (cfg(name).preprocess.frame_skip, cfg(name).total_steps) == (4, 100_000 if "abl" not in name else 40_000), name
+    assert (cfg("pix84_level2_aux1_long").preprocess.frame_skip, cfg("pix84_level2_aux1_long").total_steps) == (4, 200_000)
     for name in ("pix84_level2_b128shift", "pix84_level2_b128shift_long", "diag_state_level2_freq2"):
         assert cfg(name).agent.aux_state_weight == 0.0, name
     # the aux preset to 200k: only the budget, epsilon over the same first 40k steps and the saved replay differ
@@ -228,7 +236,8 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert twin4 == want4 and aux4["env"]["kwargs"]["level"]["show_goal_cue"] is True
     # the aux preset with the Nature CNN: only the network differs
     nature2 = OmegaConf.to_container(cfg("pix84_level2_aux1_nature"), resolve=True)
-    want2n = OmegaConf.to_container(compose_config(["experiment=level2", "model=nature_cnn", "seed=0"]), resolve=True)
+    want2n = OmegaConf.to_container(compose_config(["experiment=level2", "preprocess.frame_skip=4", "total_steps=100000",
+                                                  "model=nature_cnn", "seed=0"]), resolve=True)
     assert nature2 == want2n and nature2["model"]["_target_"].endswith(".nature_cnn")
     assert {k: v for k, v in nature2.items() if k != "model"} == {k: v for k, v in
                                                                   OmegaConf.to_container(preset2, resolve=True).items() if k != "model"}
@@ -449,11 +458,15 @@ def test_the_frame_skip_table_puts_frame_skip_2_evaluations_at_the_same_game_tim
     write = partial(_write_scores, tmp_path)
     write("pix84_level2_aux1", 0, [float(i) for i in range(10)], 0.70)
     write("pix84_level2_aux1_fs2", 1, [float(i) for i in range(20)], 0.80)  # agent steps 10k ... 200k
-    lines = frame_skip_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
-    assert lines[2] == "| frame skip 4 (the preset, 100k agent steps) | 0 | 1.0 | 3.0 | 5.0 | 7.0 | 9.0 | 9.0 (100k) | 70% | 7.0 |"
-    assert lines[3] == ("| frame skip 2: `preprocess.frame_skip=2 total_steps=200000` | 1 | 3.0 | 7.0 | 11.0 | 15.0 "
+    base = {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}},
+            "pix84_level2_aux1_fs2": {"random": {"return_mean": -3.9}, "expert": {"return_mean": 16.2}}}
+    lines = frame_skip_table(tmp_path, base)
+    assert lines[2] == ("| frame skip 4 (the preset before, 100k agent steps) | 0 | 1.0 | 3.0 | 5.0 | 7.0 | 9.0 | 9.0 (100k) "
+                        "| 70% | 7.0 |")
+    assert lines[3] == ("| frame skip 2 (the preset now, 200k agent steps) | 1 | 3.0 | 7.0 | 11.0 | 15.0 "
                         "| 19.0 | 19.0 (100k) | 80% | 15.0 |")
-    assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 5
+    assert lines[4].startswith("| random / scripted expert | | -4.3 / 15.5 |")
+    assert lines[5].startswith("| random / at frame skip 2 | | -3.9 / 16.2 |") and len(lines) == 6
 
 
 def test_the_recipe_table_puts_a_levels_recipes_side_by_side_at_the_same_steps(tmp_path):

@@ -39,9 +39,11 @@ defaults:
   - override /preprocess: gray84_stack4
 
 preset: {name: level2, env: level2}  # what the preset is for: env=<other> contradicts it
-total_steps: 100000
+total_steps: 200000          # agent steps at frame skip 2: 400k frames, the game time of 100k steps at frame skip 4
+preprocess:
+  frame_skip: 2               # a decision every 2 frames (the preset before: 4)
 agent:
-  exploration_fraction: 0.4   # epsilon 1 -> 0.02 over the first 40k steps, as the runs above
+  exploration_fraction: 0.4   # epsilon 1 -> 0.02 over the first 80k steps (160k frames, as before)
   batch_size: 128             # DrQ's pairing: 4x the samples per update ...
   augment: random_shift       # ... each frame shifted by up to agent.augment_pad=4 pixels (dqn/augment.py)
   aux_state_weight: 1.0       # the auxiliary state loss, lambda = 1 (dqn/aux_state.py)
