@@ -182,9 +182,10 @@ def jobs() -> list[Job]:
                    note="the level-2 preset (DrQ's pairing) to 200k steps"))
     # the state vector learns level 2 where pixels do not: the preset with an auxiliary head that
     # predicts the state vector from the torso's features (orbcatch/dqn/aux_state.py), lambda = 1.
-    # 3 seeds ahead of pix84_level2_b128shift's 3: the level-2 preset since, level 2's pixel row
+    # 3 seeds ahead of pix84_level2_b128shift's 3: the level-2 preset until frame skip 2 (below; its
+    # baseline row stays level 2's at frame skip 4, the frame-skip-2 run's is its own)
     out.append(Job("pix84_level2_aux1", "pixels", "level2", ("experiment=level2", "agent.aux_state_weight=1.0"),
-                   seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 1"))
+                   seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss at frame skip 4"))
     # the aux preset's seeds were still rising at 100k, as DrQ's were: twice the budget, epsilon over
     # the same first 40k steps (its first 100k steps are the 100k run's); the replay memory is saved
     # so that a run can be extended exactly (resume=<run> total_steps=...)
