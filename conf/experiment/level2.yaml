@@ -1,10 +1,18 @@
 # @package _global_
 # Level 2 from pixels: 3 orbs at once, faster, wall bounces.
-# Measured (seeds 0, 1, 2, torch_threads=1, agent.actor_learner=false, on a 2-core CPU machine, one
-# core each with a training run on the other; docs/ladder.md, "An auxiliary loss that predicts the
-# state vector"): 100,000 steps in 45-50 min -> game score 8.0 [5.7, 8.6] (median [min, max]),
-# 72% [68%, 73%] of the good orbs caught; random -4.3, scripted expert 15.5.  NOT learned to the
-# expert's level (0.52 of it; 0.62 of the way from random to the expert).
+# Measured (seeds 0 and 1; seed 2 running; torch_threads=1, agent.actor_learner=false, on a 2-core CPU machine, one
+# core each with a training run on the other; docs/ladder.md, "Frame skip 2: level 2's preset now"):
+# 200,000 agent steps at frame skip 2 (400k frames of game time) in 67-69 min -> game score
+# 17.5 and 13.9 (82% and 79% of the good orbs caught; means of the last five evaluations 15.5 and 14.0);
+# random -3.9, scripted expert 16.2 at this control rate (15.5 at frame skip 4): LEARNED to the
+# issue's 80% of the expert (1.08 and 0.86 of 16.2).  At 100k agent steps (34-35 min; total_steps=100000
+# agent.exploration_fraction=0.8 is the same run to there) 12.6 and 13.5.
+# Frame skip 2: a decision every 2 frames, so the 4 stacked frames span 8 frames, not 16.  The preset
+# before, at frame skip 4 for the same game time (preprocess.frame_skip=4 total_steps=100000, epsilon
+# over the same 160k frames), scored 8.0 [5.7, 8.6] (72% caught) in 45-50 min, and to 200k steps
+# (82 min) 9.7 and 8.9.  Not the updates: agent.train_freq=2 at frame skip 4 (the same updates per
+# frame, 2 seeds, 90 min) ended level with that preset.  Cloning the expert gains from it too (6.8 to 8.6).
+# At frame skip 4 (the preset before; docs/ladder.md has these runs):
 # The auxiliary state loss (agent.aux_state_weight=1.0, orbcatch/dqn/aux_state.py): a second,
 # linear head predicts the state vector (what obs_type=state observes) from the conv features,
 # trained with the TD loss; the agent still acts from pixels alone.  Without it (the preset
@@ -31,8 +39,9 @@
 # on this level (1.8 vs 8.5 at 40k).
 # From the state vector, add agent.aux_state_weight=0 agent.augment=null (the aux loss and the
 # shifts need frames) and agent.batch_size=32 to match docs/ladder.md's state-vector runs:
-# env.kwargs.obs_type=state model=mlp preprocess=none ...
-# Reproduce: python train.py experiment=level2 (add torch_threads=1 agent.actor_learner=false to match).
+# env.kwargs.obs_type=state model=mlp preprocess=none preprocess.frame_skip=4 ...
+# Reproduce: python train.py experiment=level2 (add torch_threads=1 agent.actor_learner=false to match;
+# preprocess.frame_skip=4 total_steps=100000 for the preset before).
 defaults:
   - override /env: level2
   - override /reward: sparse
