@@ -50,7 +50,7 @@ def aux_long_table(out: Path, base: dict[str, Any]) -> list[str]:
     lines = seed_header("level 2, pixels, 200k steps", LONG_MARKS, "mean at 160k-200k")
     named = {j.name: j for j in jobs()}
     for name, label in (("pix84_level2_b128shift_long", "DrQ's pairing, no aux loss"),
-                        ("pix84_level2_aux1_long", "with the aux loss (the preset)"),
+                        ("pix84_level2_aux1_long", "with the aux loss (the preset at frame skip 4)"),
                         ("pix84_level2_aux1_eps20k_long", "the aux loss, epsilon over 20k: `agent.exploration_fraction=0.1`"),
                         ("pix84_level2_aux1_fs2", "the aux loss at frame skip 2 (the same updates, half the game time)")):
         for r, stopped in finished_or_stopped(named[name], out):

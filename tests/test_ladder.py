@@ -439,7 +439,7 @@ def test_the_aux_long_table_sets_each_200k_run_with_its_mean_over_160k_to_200k(t
     write("pix84_level2_aux1_fs2", 1, [float(i) + 0.5 for i in range(20)], 0.75)  # counted in agent steps here
     lines = aux_long_table(tmp_path, {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}}})
     assert lines[2] == "| DrQ's pairing, no aux loss | 0 | 4.0 | 9.0 | 11.0 | 13.0 | 15.0 | 17.0 | 19.0 | 19.0 (200k) | 70% | 17.0 |"
-    assert lines[3] == ("| with the aux loss (the preset) | 0 | 5.5 | 10.5 | 12.5 | 14.5 | 16.5 | 18.5 | 20.5 | 20.5 (200k) "
+    assert lines[3] == ("| with the aux loss (the preset at frame skip 4) | 0 | 5.5 | 10.5 | 12.5 | 14.5 | 16.5 | 18.5 | 20.5 | 20.5 (200k) "
                         "| 80% | 18.5 |")
     assert lines[4] == ("| the aux loss, epsilon over 20k: `agent.exploration_fraction=0.1` | 2 | 16.0 | 11.0 | 9.0 | 7.0 "
                         "| 5.0 | 3.0 | 1.0 | 20.0 (10k) | 60% | 3.0 |")
