@@ -1,12 +1,13 @@
 # @package _global_
 # Level 2 from pixels: 3 orbs at once, faster, wall bounces.
-# Measured (seeds 0 and 1; seed 2 running; torch_threads=1, agent.actor_learner=false, on a 2-core CPU machine, one
+# Measured (seeds 0, 1, 2, torch_threads=1, agent.actor_learner=false, on a 2-core CPU machine, one
 # core each with a training run on the other; docs/ladder.md, "Frame skip 2: level 2's preset now"):
 # 200,000 agent steps at frame skip 2 (400k frames of game time) in 67-69 min -> game score
-# 17.5 and 13.9 (82% and 79% of the good orbs caught; means of the last five evaluations 15.5 and 14.0);
+# 14.4 [13.9, 17.5] (median [min, max]), 80% [79%, 82%] of the good orbs caught (means of the last
+# five evaluations 15.5 / 14.0 / 13.9);
 # random -3.9, scripted expert 16.2 at this control rate (15.5 at frame skip 4): LEARNED to the
-# issue's 80% of the expert (1.08 and 0.86 of 16.2).  At 100k agent steps (34-35 min; total_steps=100000
-# agent.exploration_fraction=0.8 is the same run to there) 12.6 and 13.5.
+# issue's 80% of the expert: 0.89 [0.86, 1.08] of 16.2.  At 100k agent steps (33-35 min; total_steps=100000
+# agent.exploration_fraction=0.8 is the same run to there) 12.6 / 13.5 / 9.6.
 # Frame skip 2: a decision every 2 frames, so the 4 stacked frames span 8 frames, not 16.  The preset
 # before, at frame skip 4 for the same game time (preprocess.frame_skip=4 total_steps=100000, epsilon
 # over the same 160k frames), scored 8.0 [5.7, 8.6] (72% caught) in 45-50 min, and to 200k steps
