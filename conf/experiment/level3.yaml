@@ -8,6 +8,9 @@
 # preset before, 22-26 min): -2.5 [-2.7, 0.7], 43% caught; every DrQ seed ended above every one of its seeds.
 # agent.exploration_fraction=0.2 (epsilon over 20k steps, level 2's earlier start; seeds 0, 1, 2): 5.0 [5.0, 6.4],
 # level with epsilon over 40k (means at 60k/80k/100k 7.4 / 4.7 / 2.7 against 4.3 / 4.1 / 2.7), not earlier.
+# preprocess.frame_skip=2 agent.exploration_fraction=0.8 (a decision every 2 frames, 100k agent steps: half the
+# game time; seeds 0 and 1, 28-31 min): 15.6 and 13.9 (82% / 81% caught; expert 22.2 at that rate: 0.63-0.70),
+# above the preset from 40k steps on; not yet 3 seeds, so the preset keeps frame skip 4 (docs/ladder.md).
 # From the state vector: 13.9 / 80% in 60k steps with agent.train_freq=2 (agent.augment=null: no frames to shift).
 # Reproduce: python train.py experiment=level3 (add torch_threads=1 agent.actor_learner=false to match).
 defaults:
