@@ -118,11 +118,11 @@ def score_row(label: str, r: dict[str, Any], marks: tuple[int, ...]) -> str:
             f"| {100 * r['catch_rate']:.0f}% |")
 
 
-def baseline_row(base: dict[str, Any], row: str, blanks: int) -> str:
+def baseline_row(base: dict[str, Any], row: str, blanks: int, label: str = "random / scripted expert") -> str:
     """The last row of a level's table: random / scripted expert on the evaluation episodes, then
     ``blanks`` empty cells."""
     b = base.get(row, {})
-    return (f"| random / scripted expert | | {b.get('random', {}).get('return_mean', float('nan')):.1f} / "
+    return (f"| {label} | | {b.get('random', {}).get('return_mean', float('nan')):.1f} / "
             f"{b.get('expert', {}).get('return_mean', float('nan')):.1f} |" + " |" * blanks)
 
 
@@ -131,6 +131,12 @@ def seed_header(first: str, marks: tuple[int, ...], extra: str | None = None) ->
     more = ("", "") if extra is None else (f" {extra} |", "---|")
     return [f"| {first} | seed | " + " | ".join(f"at {m // 1000}k" for m in marks) + " | best (step) | good caught, last |"
             + more[0], "|---|---|" + "---|" * len(marks) + "---|---|" + more[1]]
+
+
+def score_row_with_mean(label: str, r: dict[str, Any], marks: tuple[int, ...], start: int) -> str:
+    """``score_row`` with one more cell: the mean of the run's evaluations from ``start`` on (blank if none)."""
+    late = late_mean(r, start)
+    return f"{score_row(label, r, marks)} {'' if late is None else f'{late:.1f}'} |"
 
 
 def late_mean(r: dict[str, Any], start: int = 30_000) -> float | None:
@@ -261,7 +267,6 @@ def aux_table(out: Path, base: dict[str, Any]) -> list[str]:
         for r, stopped in finished_or_stopped(named[name], out):
             history = [h for h in r["history"] if h["step"] <= 100_000]
             cut = {**r, "history": history, "catch_rate": history[-1]["catch_rate"]}
-            late = late_mean(cut, 60_000)
-            lines.append(f"{score_row(label + stopped, cut, marks)} {'' if late is None else f'{late:.1f}'} |")
+            lines.append(score_row_with_mean(label + stopped, cut, marks, 60_000))
     lines.append(baseline_row(base, "level2", len(marks) + 2))
     return lines

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ladder_ablations import baseline_row, finished_or_stopped, late_mean, score_row, seed_header  # noqa: E402
+from ladder_ablations import baseline_row, finished_or_stopped, score_row, score_row_with_mean, seed_header  # noqa: E402
 from ladder_jobs import finished, jobs  # noqa: E402
 
 
@@ -54,8 +54,7 @@ def aux_long_table(out: Path, base: dict[str, Any]) -> list[str]:
                         ("pix84_level2_aux1_eps20k_long", "the aux loss, epsilon over 20k: `agent.exploration_fraction=0.1`"),
                         ("pix84_level2_aux1_fs2", "the aux loss at frame skip 2 (the same updates, half the game time)")):
         for r, stopped in finished_or_stopped(named[name], out):
-            late = late_mean(r, 160_000)
-            lines.append(f"{score_row(label + stopped, r, LONG_MARKS)} {'' if late is None else f'{late:.1f}'} |")
+            lines.append(score_row_with_mean(label + stopped, r, LONG_MARKS, 160_000))
     lines.append(baseline_row(base, "level2", len(LONG_MARKS) + 2))
     return lines
 
@@ -76,10 +75,8 @@ def frame_skip_table(out: Path, base: dict[str, Any]) -> list[str]:
     for name, skip, label in (("pix84_level2_aux1", 4, "frame skip 4 (the preset before, 100k agent steps)"),
                               ("pix84_level2_aux1_fs2", 2, "frame skip 2 (the preset now, 200k agent steps)")):
         for r, stopped in finished_or_stopped(named[name], out):
-            r = at_game_time(r, skip)
-            late = late_mean(r, 60_000)
-            lines.append(f"{score_row(label + stopped, r, marks)} {'' if late is None else f'{late:.1f}'} |")
+            lines.append(score_row_with_mean(label + stopped, at_game_time(r, skip), marks, 60_000))
     lines.append(baseline_row(base, "level2", len(marks) + 2))
-    lines.append(baseline_row(base, "pix84_level2_aux1_fs2", len(marks) + 2).replace("scripted expert", "at frame skip 2"))
+    lines.append(baseline_row(base, "pix84_level2_aux1_fs2", len(marks) + 2, label="random / at frame skip 2"))
     return lines
 
