@@ -58,7 +58,14 @@ from ladder_jobs import (  # noqa: E402
     save_record,
     use_record,
 )
-from ladder_long import aux_long_table, drq_long_table, frame_skip_table, long_table  # noqa: E402
+from ladder_long import (  # noqa: E402
+    aux_long_table,
+    drq_long_table,
+    frame_skip_table,
+    level3_fs2_table,
+    level4_fs2_table,
+    long_table,
+)
 
 
 def run(groups: list[str], out: Path, only: list[str] | None = None) -> None:
@@ -235,6 +242,10 @@ def collect(out: Path, images: Path) -> str:
             "## The aux preset of level 2 to 200k steps", *aux_long_table(out, base), "",
             "## The aux preset of level 2 at frame skip 2, the same game time", *frame_skip_table(out, base), "",
             "## Level 3 with level 2's 84x84 recipe", *recipe_table(out, base, "level3", LEVEL3_RECIPES), "",
+            "## Level 3 at frame skip 2", *level3_fs2_table(out, base), "",
+            "## Level 4 at frame skip 2", *level4_fs2_table(out, base), "",
+            "## Goal cue, paired, at frame skip 2 (level 4, pixels, 50 episodes)",
+            *paired_cue_table(out, job="pix84_level4_fs2"), "",
             "## Levels 5 and the 2x arena with level 3's recipe",
             *recipe_table(out, base, "level5", WIDE_RECIPES["level5"]), "",
             *recipe_table(out, base, "arena2x", WIDE_RECIPES["arena2x"]), "",

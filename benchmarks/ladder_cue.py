@@ -128,13 +128,13 @@ def paired_cue_table(out: Path, job: str = "pix84_level4_b128shift", episodes: i
         if res is not None:
             lines.append(_paired_row(f"trained without the band, seed {r['seed']}", "hidden", res,
                                      np.asarray(res["scores"], dtype=float), shown_by_seed.get(r["seed"])))
-    cache = out / "cue_paired" / f"baselines_{episodes}_{seed}.json"
+    cfg = compose(named[job].overrides)
+    skip = int(cfg.preprocess.frame_skip)  # the policies play at the job's control rate
+    cache = out / "cue_paired" / f"baselines_{episodes}_{seed}{'' if skip == 4 else f'_fs{skip}'}.json"
     policies = load(cache)
     if policies is None:
-        cfg = compose(named[job].overrides)
         level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
-        policies = {name: evaluate_policy(name, level=level, episodes=episodes, seed=seed,
-                                          frame_skip=int(cfg.preprocess.frame_skip),
+        policies = {name: evaluate_policy(name, level=level, episodes=episodes, seed=seed, frame_skip=skip,
                                           max_episode_steps=int(cfg.env.max_episode_steps))
                     for name in ("random", "expert", "expert_cue")}
         cache.parent.mkdir(parents=True, exist_ok=True)

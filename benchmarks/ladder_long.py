@@ -3,7 +3,10 @@ past its budget, or at a finer control rate for the same game time, beside its o
 
 * ``long_table``, ``drq_long_table``, ``aux_long_table``: level 2's presets to 200k-250k steps;
 * ``frame_skip_table``: level 2's aux preset with a decision every 2 frames instead of 4, its
-  evaluations put at the same game time (agent steps x frame skip / 4).
+  evaluations put at the same game time (agent steps x frame skip / 4);
+* ``level3_fs2_table``, ``level4_fs2_table``: the level-3 and level-4 presets at frame skip 2.
+
+Each is a ``runs_table``: jobs' seeds as rows, evaluations at marks, a late mean, random / expert.
 """
 
 from __future__ import annotations
@@ -43,20 +46,35 @@ def drq_long_table(out: Path, base: dict[str, Any]) -> list[str]:
     return lines
 
 
+def runs_table(out: Path, base: dict[str, Any], first: str, entries: tuple[tuple[str, str, int], ...],
+               marks: tuple[int, ...], mean_from: int, rates: tuple[tuple[str, str], ...]) -> list[str]:
+    """A per-seed table: for each (job, label, frame skip) of ``entries`` every seed's evaluations at
+    ``marks`` (frame skip 0: as logged, in agent steps; 2 or 4: put at the same game time with
+    ``at_game_time``) and the mean of its evaluations from ``mean_from`` on; then a random / expert
+    row per (baseline key, label) of ``rates``."""
+    lines = seed_header(first, marks, f"mean at {mean_from // 1000}k-{marks[-1] // 1000}k")
+    named = {j.name: j for j in jobs()}
+    for name, label, skip in entries:
+        for r, stopped in finished_or_stopped(named[name], out):
+            lines.append(score_row_with_mean(label + stopped, at_game_time(r, skip) if skip else r, marks, mean_from))
+    lines.extend(baseline_row(base, key, len(marks) + 2, label=label) for key, label in rates)
+    return lines
+
+
+BASE = "random / scripted expert"
+AT_FS2 = "random / at frame skip 2"
+
+
 def aux_long_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2 to 200k steps, with the auxiliary state loss (the preset's) and without it (DrQ's
     pairing alone), and at frame skip 2 (200k agent steps and updates in half the frames), each run
     with the mean of its evaluations from 160k on."""
-    lines = seed_header("level 2, pixels, 200k steps", LONG_MARKS, "mean at 160k-200k")
-    named = {j.name: j for j in jobs()}
-    for name, label in (("pix84_level2_b128shift_long", "DrQ's pairing, no aux loss"),
-                        ("pix84_level2_aux1_long", "with the aux loss (the preset at frame skip 4)"),
-                        ("pix84_level2_aux1_eps20k_long", "the aux loss, epsilon over 20k: `agent.exploration_fraction=0.1`"),
-                        ("pix84_level2_aux1_fs2", "the aux loss at frame skip 2 (the same updates, half the game time)")):
-        for r, stopped in finished_or_stopped(named[name], out):
-            lines.append(score_row_with_mean(label + stopped, r, LONG_MARKS, 160_000))
-    lines.append(baseline_row(base, "level2", len(LONG_MARKS) + 2))
-    return lines
+    return runs_table(out, base, "level 2, pixels, 200k steps", (
+        ("pix84_level2_b128shift_long", "DrQ's pairing, no aux loss", 0),
+        ("pix84_level2_aux1_long", "with the aux loss (the preset at frame skip 4)", 0),
+        ("pix84_level2_aux1_eps20k_long", "the aux loss, epsilon over 20k: `agent.exploration_fraction=0.1`", 0),
+        ("pix84_level2_aux1_fs2", "the aux loss at frame skip 2 (the same updates, half the game time)", 0)),
+        LONG_MARKS, 160_000, (("level2", BASE),))
 
 
 def at_game_time(r: dict[str, Any], frame_skip: int) -> dict[str, Any]:
@@ -69,14 +87,26 @@ def frame_skip_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 2's aux preset at frame skip 4 (its 100k runs) and at frame skip 2 (200k agent steps,
     epsilon over the same 40k x 4 frames), every evaluation at the same game time, each run's mean
     of its evaluations from 60k (x 4 frames) on; random and the expert at each control rate."""
-    marks = (20_000, 40_000, 60_000, 80_000, 100_000)
-    lines = seed_header("level 2, pixels, the aux preset, game time in steps of 4 frames", marks, "mean at 60k-100k")
-    named = {j.name: j for j in jobs()}
-    for name, skip, label in (("pix84_level2_aux1", 4, "frame skip 4 (the preset before, 100k agent steps)"),
-                              ("pix84_level2_aux1_fs2", 2, "frame skip 2 (the preset now, 200k agent steps)")):
-        for r, stopped in finished_or_stopped(named[name], out):
-            lines.append(score_row_with_mean(label + stopped, at_game_time(r, skip), marks, 60_000))
-    lines.append(baseline_row(base, "level2", len(marks) + 2))
-    lines.append(baseline_row(base, "pix84_level2_aux1_fs2", len(marks) + 2, label="random / at frame skip 2"))
-    return lines
+    return runs_table(out, base, "level 2, pixels, the aux preset, game time in steps of 4 frames", (
+        ("pix84_level2_aux1", "frame skip 4 (the preset before, 100k agent steps)", 4),
+        ("pix84_level2_aux1_fs2", "frame skip 2 (the preset now, 200k agent steps)", 2)),
+        (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level2", BASE), ("pix84_level2_aux1_fs2", AT_FS2)))
 
+
+def level3_fs2_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 3's preset at frame skip 2 in agent steps: 100k (epsilon over 80k, half the preset's game
+    time) and 200k (the preset's game time, epsilon over the same 80k: its first 100k steps are the
+    100k run's), each run's mean of its evaluations from 160k on."""
+    return runs_table(out, base, "level 3, pixels, frame skip 2, agent steps", (
+        ("pix84_level3_fs2", "100k agent steps (half the preset's game time)", 0),
+        ("pix84_level3_fs2_long", "200k agent steps (the preset's game time)", 0)),
+        LONG_MARKS, 160_000, (("level3", BASE + " at frame skip 4"), ("pix84_level3_fs2_long", AT_FS2)))
+
+
+def level4_fs2_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 4's preset (DrQ's pairing and the aux loss) at frame skip 4 and 2, 100k agent steps each
+    (the same updates; frame skip 2 is half the game time), each run's mean from 60k on."""
+    return runs_table(out, base, "level 4, pixels, the preset, agent steps", (
+        ("pix84_level4_aux1", "frame skip 4 (the preset, 100k agent steps)", 0),
+        ("pix84_level4_fs2", "frame skip 2, epsilon over 80k: `preprocess.frame_skip=2 agent.exploration_fraction=0.8`", 0)),
+        (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level4", BASE), ("pix84_level4_fs2", AT_FS2)))

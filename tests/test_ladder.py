@@ -469,6 +469,41 @@ def test_the_frame_skip_table_puts_frame_skip_2_evaluations_at_the_same_game_tim
     assert lines[5].startswith("| random / at frame skip 2 | | -3.9 / 16.2 |") and len(lines) == 6
 
 
+def test_the_level3_frame_skip_2_table_sets_the_200k_run_under_the_100k_run_in_agent_steps(tmp_path):
+    """benchmarks/ladder_long.level3_fs2_table: both frame-skip-2 jobs in agent steps (no re-count),
+    the 100k run's cells past 100k empty and its late mean blank; random / expert at each rate."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_long import level3_fs2_table
+
+    write = partial(_write_scores, tmp_path)
+    write("pix84_level3_fs2", 0, [float(i) for i in range(10)], 0.82)
+    write("pix84_level3_fs2_long", 0, [float(i) for i in range(20)], 0.85)
+    base = {"level3": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 24.0}},
+            "pix84_level3_fs2_long": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 22.2}}}
+    lines = level3_fs2_table(tmp_path, base)
+    assert lines[0].endswith("| best (step) | good caught, last | mean at 160k-200k |")
+    assert lines[2] == "| 100k agent steps (half the preset's game time) | 0 | 4.0 | 9.0 |  |  |  |  |  | 9.0 (100k) | 82% |  |"
+    assert lines[3] == ("| 200k agent steps (the preset's game time) | 0 | 4.0 | 9.0 | 11.0 | 13.0 | 15.0 | 17.0 | 19.0 "
+                        "| 19.0 (200k) | 85% | 17.0 |")
+    assert lines[4].startswith("| random / scripted expert at frame skip 4 | | -4.9 / 24.0 |")
+    assert lines[5].startswith("| random / at frame skip 2 | | -4.9 / 22.2 |") and len(lines) == 6
+
+
+def test_the_paired_cue_table_plays_random_and_the_expert_at_the_jobs_frame_skip(tmp_path):
+    """benchmarks/ladder_cue.paired_cue_table on the frame-skip-2 level-4 job: its random row is the
+    random agent at frame skip 2 on the same seeds, cached apart from frame skip 4's."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_cue import paired_cue_table
+
+    from orbcatch.envs.expert import evaluate_policy
+
+    lines = paired_cue_table(tmp_path, job="pix84_level4_fs2", episodes=2)
+    at2 = evaluate_policy("random", level=4, episodes=2, seed=2_000_000, frame_skip=2)["scores"]
+    assert lines[2].startswith(f"| random (the same seeds) | shown | {np.mean(at2):.2f} +- ") and len(lines) == 5
+    assert (tmp_path / "cue_paired" / "baselines_2_2000000_fs2.json").is_file()
+    assert not (tmp_path / "cue_paired" / "baselines_2_2000000.json").exists()
+
+
 def test_the_recipe_table_puts_a_levels_recipes_side_by_side_at_the_same_steps(tmp_path):
     """benchmarks/ladder.recipe_table (levels 3, 5 and the arena): one line per finished run of each
     recipe, game score / good caught at 20k ... 100k steps (blank where a run stopped earlier)."""
