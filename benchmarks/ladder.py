@@ -156,7 +156,7 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> list[str]:
 
     fig, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=False)
     by = {(j.group, j.row): j for j in jobs()}
-    extra = [j for j in jobs() if j.group in ("drq_wide", "aux") or j.name.endswith("_long")
+    extra = [j for j in jobs() if j.group in ("drq_wide", "aux") or (j.name.endswith("_long") and j.group != "pixels")
              or j.name in ("pix84_level4_b128shift", "pix84_level2_aux1")  # level 4's preset before the aux loss, level 2's before frame skip 2
              or (j.group == "reward" and j.name.startswith("rew_pix"))]
     drawn = [(job, runs) for job in extra if (runs := finished(job, out))]
@@ -175,9 +175,10 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> list[str]:
                 h = r["history"]
                 ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], "-", color=colours[job.note],
                         label=f"DQN from {job.note}" if i == 0 else None)
+        b = base.get(by[("pixels", row)].name, base.get(row))  # the pixel row's rate (its own key: frame skip 2)
         for name, colour in (("expert", "green"), ("random", "red")):
-            if row in base:
-                ax.axhline(base[row][name]["return_mean"], color=colour, ls=":", label=name)
+            if b:
+                ax.axhline(b[name]["return_mean"], color=colour, ls=":", label=name)
         ax.set_title(row)
         ax.set_xlabel("agent steps")
         ax.set_ylabel("game score (10 eval episodes)")
@@ -209,7 +210,7 @@ def recipe_table(out: Path, base: dict[str, Any], row: str, variants: tuple[tupl
 LEVEL3_RECIPES = (
     ("pix_level3", "64x64, `reward=potential`, epsilon over 8k (the preset before)"),
     ("pix84_level3", "84x84, `reward=sparse`, epsilon over 40k, batches of 32 (the preset before DrQ)"),
-    ("pix84_level3_b128shift", "DrQ's pairing: `agent.batch_size=128 agent.augment=random_shift` (the preset now)"),
+    ("pix84_level3_b128shift", "DrQ's pairing: `agent.batch_size=128 agent.augment=random_shift` (the preset at frame skip 4)"),
     ("pix84_level3_aux1", "the preset with the auxiliary state loss: `agent.aux_state_weight=1.0`"),
     ("pix84_level3_eps20k", "the preset with epsilon over 20k steps: `agent.exploration_fraction=0.2`"),
     ("pix84_level3_fs2", "frame skip 2, epsilon over 80k: `preprocess.frame_skip=2 agent.exploration_fraction=0.8` "

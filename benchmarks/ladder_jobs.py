@@ -245,9 +245,9 @@ def jobs() -> list[Job]:
                    note="the level-3 preset at frame skip 2, 100k agent steps"))
     # the same for the preset's full game time: 200k agent steps, epsilon over the same 80k (0.4 of
     # 200k), so that its first 100k steps are the run above step for step
-    out.append(Job("pix84_level3_fs2_long", "long", "level3",
+    out.append(Job("pix84_level3_fs2_long", "pixels", "level3",
                    ("experiment=level3", "preprocess.frame_skip=2", "total_steps=200000"), seeds=(0, 1, 2),
-                   note="the level-3 preset at frame skip 2, the same game time"))
+                   note="the level-3 preset: frame skip 2, the same game time"))
     # frame skip 2 on level 4's preset (DrQ's pairing and the aux loss), 100k agent steps (half its game
     # time) with epsilon over 80k, as level 3's first frame-skip-2 job; the cue test reads it too
     out.append(Job("pix84_level4_fs2", "long", "level4",
@@ -257,7 +257,8 @@ def jobs() -> list[Job]:
     # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
     out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
                    seeds=(0, 1, 2), note="the level-3 preset with epsilon over the first 20k steps"))
-    out.append(Job("pix84_level3_b128shift", "pixels", "level3",
+    # level 3's preset at frame skip 4 (2026-12-21 to 2026-12-25), its pixel row until frame skip 2
+    out.append(Job("pix84_level3_b128shift", "drq", "level3",
                    ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift"), seeds=(0, 1, 2),
                    note="level 3 with DrQ's pairing"))
     # level 4 with DrQ's pairing for the pixel cue test (100k steps, epsilon over the first 40k):
@@ -298,7 +299,7 @@ def jobs() -> list[Job]:
                                 "level 4's orbs (3, every 12 steps)")):
         out.append(Job(f"diag5_{name}", "level5diag", "level5", (*state5, *change), seeds=(0, 1),
                        note=note, extra={"change": " ".join(change)}))
-    out = [_pin_level2_fs4(_pin_aux(j)) for j in out]
+    out = [_pin_fs4(_pin_aux(j)) for j in out]
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),
@@ -313,10 +314,11 @@ def _pin_aux(job: Job) -> Job:
     return replace(job, overrides=(*job.overrides, NO_AUX))
 
 
-def _pin_level2_fs4(job: Job) -> Job:
-    """A level-2 job that does not set the frame skip or the budget runs at the preset's before it took
-    frame skip 2 (2026-12-24): a decision every 4 frames, 100k steps."""
-    if "experiment=level2" not in job.overrides:
+def _pin_fs4(job: Job) -> Job:
+    """A level-2 or level-3 job that does not set the frame skip or the budget runs at its preset's
+    before the preset took frame skip 2 (level 2 on 2026-12-24, level 3 on 2026-12-25): a decision
+    every 4 frames, 100k steps."""
+    if not {"experiment=level2", "experiment=level3"} & set(job.overrides):
         return job
     pins = [pin for key, pin in (("preprocess.frame_skip=", "preprocess.frame_skip=4"), ("total_steps=", "total_steps=100000"))
             if not any(o.startswith(key) for o in job.overrides)]

@@ -22,7 +22,7 @@ from orbcatch.envs.render import ORB_COLOURS
 
 ROOT = Path(__file__).resolve().parents[1]
 PRESETS = {"level2": 2, "level3": 3, "level4": 4, "level5": 5, "arena2x": 2}
-STEPS = {"level2": 200_000, "level3": 100_000, "level4": 100_000, "level5": 50_000, "arena2x": 40_000}
+STEPS = {"level2": 200_000, "level3": 200_000, "level4": 100_000, "level5": 50_000, "arena2x": 40_000}
 TINY = ["total_steps=200", "agent.learning_starts=100", "agent.buffer_size=500", "eval.every_steps=0",
         "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0", "torch_threads=1", "progress=false"]
 
@@ -54,6 +54,8 @@ def test_preset_composes_to_its_level_and_measured_budget(name):
     assert (cfg.agent.batch_size, cfg.agent.augment) == ((128, "random_shift") if drq else (32, None))
     aux = name in ("level2", "level4")  # the auxiliary state loss, 3 seeds ahead of DrQ alone (docs/ladder.md)
     assert cfg.agent.aux_state_weight == (1.0 if aux else 0.0)
+    fs2 = name in ("level2", "level3")  # a decision every 2 frames, 200k agent steps: 3 seeds ahead of frame skip 4
+    assert cfg.preprocess.frame_skip == (2 if fs2 else 4)
 
 
 def test_a_contradicting_env_is_visible_in_the_composed_config():
@@ -227,6 +229,19 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     want["total_steps"], want["agent"]["exploration_fraction"], want["checkpoint"]["save_replay"] = 200_000, 0.2, True
     assert long2 == want and 0.2 * 200_000 == preset2.agent.exploration_fraction * preset2.total_steps
     assert cfg("pix84_level2_aux3").agent.aux_state_weight == 3.0
+    # 2026-12-25: level 3's preset took frame skip 2 for 200k agent steps; its runs before pin 4 and 100k
+    fs2_3, now3 = cfg("pix84_level3_fs2_long"), compose_config(["experiment=level3", "seed=0"])
+    assert OmegaConf.to_container(fs2_3, resolve=True) == OmegaConf.to_container(now3, resolve=True)
+    assert (now3.preprocess.frame_skip, now3.total_steps, now3.agent.exploration_fraction) == (2, 200_000, 0.4)
+    preset3 = compose_config(["experiment=level3", "preprocess.frame_skip=4", "total_steps=100000", "seed=0"])
+    for name in ("pix84_level3_b128shift", "pix84_level3_aux1", "pix84_level3_eps20k", "pix84_level3", "pix_level3"):
+        assert cfg(name).preprocess.frame_skip == 4, name
+    assert OmegaConf.to_container(cfg("pix84_level3_b128shift"), resolve=True) == OmegaConf.to_container(preset3, resolve=True)
+    short3 = OmegaConf.to_container(cfg("pix84_level3_fs2"), resolve=True)  # its first 100k steps are the 200k run's
+    want3 = OmegaConf.to_container(now3, resolve=True)
+    want3["total_steps"], want3["agent"]["exploration_fraction"] = 100_000, 0.8
+    assert short3 == want3 and 0.8 * 100_000 == now3.agent.exploration_fraction * now3.total_steps
+    assert (cfg("pix_level3").total_steps, cfg("pix84_level3_aux1").total_steps) == (80_000, 100_000)
     aux4 = OmegaConf.to_container(cfg("pix84_level4_aux1"), resolve=True)  # the preset now
     want4 = OmegaConf.to_container(preset, resolve=True)
     assert aux4 == want4
@@ -596,6 +611,26 @@ def test_the_curves_label_each_group_once_whichever_seeds_were_run(tmp_path):
     labels = curves(tmp_path, base, tmp_path / "curves.png")
     assert labels == ["DQN from pixels", "expert", "random"]
     assert (tmp_path / "curves.png").stat().st_size > 10_000
+
+
+def test_the_curves_draw_random_and_the_expert_at_the_pixel_rows_frame_skip(tmp_path, monkeypatch):
+    """benchmarks/ladder.curves: a row whose pixel run decides every 2 frames draws the random and
+    expert lines of its own baseline key (the rate of its curves), a row without one the row's."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import matplotlib.axes
+    from ladder import curves
+    from ladder_jobs import use_record
+
+    use_record(None)
+    drawn = []
+    original = matplotlib.axes.Axes.axhline
+    monkeypatch.setattr(matplotlib.axes.Axes, "axhline",
+                        lambda ax, y, *a, **k: (drawn.append(y), original(ax, y, *a, **k))[1])
+    base = {"level3": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 24.0}},
+            "pix84_level3_fs2_long": {"random": {"return_mean": -4.8}, "expert": {"return_mean": 22.2}},
+            "level5": {"random": {"return_mean": -4.7}, "expert": {"return_mean": 5.8}}}
+    curves(tmp_path, base, tmp_path / "curves.png")
+    assert sorted(drawn) == [-4.8, -4.7, 5.8, 22.2]
 
 
 def test_the_level5_diagnostics_take_back_one_change_each_and_are_read_against_their_own_level(tmp_path):
