@@ -2,12 +2,13 @@
 # Level 3 from pixels: good (yellow) and bad (purple) orbs.
 # Measured (seeds 0, 1, 2, torch_threads=1, agent.actor_learner=false, one core each of this 2-core CPU
 # machine beside another training run; docs/ladder.md, "Frame skip 2: level 3's preset now"):
-# 200,000 agent steps at frame skip 2 (400k frames of game time) in @WALL@ min -> game score
-# @MED@ (median [min, max]), @CAUGHT@ of the good orbs caught (means of the last
-# five evaluations @MEANS@); random -4.9, scripted expert 22.2 at this control rate (24.0 at
-# frame skip 4): @FRAC@ of 22.2.  @VERDICT@
+# 200,000 agent steps at frame skip 2 (400k frames of game time) in 60-62 min -> game score
+# 20.2 [17.6, 20.8] (median [min, max]), 85% [83%, 85%] of the good orbs caught (means of the last
+# five evaluations 19.5 / 18.0 / 19.0); random -4.9, scripted expert 22.2 at this control rate (24.0 at
+# frame skip 4): 0.91 [0.79, 0.94] of 22.2.  LEARNED to the issue's 80%: the median is 0.91;
+# seed 0's last evaluation (17.6) is 0.79, its mean over 160k-200k 19.5 (0.88).
 # At 100k agent steps (28-31 min; total_steps=100000 agent.exploration_fraction=0.8 is the same run
-# to there, seeds 0 and 1) 15.6 / 13.9.
+# to there) 15.6 / 13.9 / 17.1.
 # The preset before, at frame skip 4 for the same game time (preprocess.frame_skip=4 total_steps=100000,
 # epsilon over the same 160k frames), scored 6.0 [4.5, 8.7] (70% caught) in 37-58 min; every
 # frame-skip-2 seed ended above every one of those.  Level 2's change (its preset's since 2026-12-24).
