@@ -59,6 +59,9 @@ VARIANTS: dict[str, list[str]] = {
     # the split with the actor stepping 4 envs (one batched forward for them; train_freq counts env
     # steps, so the updates per env step stay the same)
     "ours_split_envs4": ["agent.actor_learner=true", "num_envs=4"],
+    # the split deciding every 2 frames instead of 4 (what took ladder levels 2 and 3 to 0.9 of the
+    # expert): the same agent-step schedule and updates per agent step, half the frames per step
+    "ours_split_fs2": ["agent.actor_learner=true", "preprocess.frame_skip=2"],
     # half the updates per env step (an update every 8 env steps): the split is bound by its
     # learner, so this is what would make it faster per env step, if it learns as well per env step
     "ours_tf8": ["agent.actor_learner=false", "agent.train_freq=8"],
