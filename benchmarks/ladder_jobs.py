@@ -254,6 +254,12 @@ def jobs() -> list[Job]:
                    ("experiment=level4", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
                     "agent.exploration_fraction=0.8"), seeds=(0, 1, 2),
                    note="the level-4 preset at frame skip 2, 100k agent steps"))
+    # the same for the preset's full game time: 200k agent steps, epsilon over the same 80k (0.4 of
+    # 200k), so that its first 100k steps are the run above step for step (level 3's second job)
+    out.append(Job("pix84_level4_fs2_long", "long", "level4",
+                   ("experiment=level4", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
+                    "total_steps=200000"), seeds=(0, 1, 2),
+                   note="the level-4 preset at frame skip 2, the same game time"))
     # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
     out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
                    seeds=(0, 1, 2), note="the level-3 preset with epsilon over the first 20k steps"))
