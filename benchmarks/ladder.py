@@ -48,6 +48,7 @@ from ladder_jobs import (  # noqa: E402
     PROJECT,
     ROOT,
     ROWS,
+    Job,
     bad_catches,
     cell,
     compose,
@@ -88,25 +89,42 @@ def run(groups: list[str], out: Path, only: list[str] | None = None) -> None:
 
 
 def baselines(out: Path) -> dict[str, Any]:
-    """Random agent and scripted expert per row, on the evaluation episodes of the pixel runs."""
+    """Random agent and scripted expert per row, on the evaluation episodes of the pixel runs: one
+    entry per ``baseline_key``, and for a row at frame skip 2 also the row at frame skip 4 (the
+    presets' rate before, which its older tables read)."""
     from omegaconf import OmegaConf
 
     from orbcatch.envs.expert import evaluate_policy
 
     cache = out / "baselines.json"
     cached = load(cache) or {}
+    wanted: dict[str, tuple[str, ...]] = {}
     for job in jobs():
-        skip2 = "preprocess.frame_skip=2" in job.overrides  # the expert at another control rate: its own key
-        key = job.row if job.group == "pixels" and not skip2 else job.name
-        if (job.group not in ("pixels", "ablation", "level5diag") and not skip2) or key in cached:
+        key = baseline_key(job)
+        if job.group in ("pixels", "ablation", "level5diag") or key.endswith("_fs2"):
+            wanted.setdefault(key, job.overrides)
+        if key.endswith("_fs2"):
+            at4 = tuple(o for o in job.overrides if not o.startswith("preprocess.frame_skip="))
+            wanted.setdefault(job.row, (*at4, "preprocess.frame_skip=4"))
+    for key, overrides in wanted.items():
+        if key in cached:
             continue
-        cfg = compose(job.overrides)
+        cfg = compose(overrides)
         level = OmegaConf.to_container(cfg.env.kwargs.level, resolve=True)
         args = dict(level=level, episodes=int(cfg.eval.episodes), seed=int(cfg.eval.seed),
                     frame_skip=int(cfg.preprocess.frame_skip), max_episode_steps=int(cfg.env.max_episode_steps))
         cached[key] = {name: evaluate_policy(name, **args) for name in ("random", "expert", "expert_cue")}
     cache.write_text(json.dumps(cached, indent=1))
     return cached
+
+
+def baseline_key(job: Job) -> str:
+    """The key of ``job``'s random agent and expert in ``baselines()``: its row (``<row>_fs2`` at a
+    decision every 2 frames, the baselines at that control rate), or its own name for the groups
+    whose jobs change the level (the ablation, level 5's diagnostics)."""
+    if job.group in ("ablation", "level5diag"):
+        return job.name
+    return job.row + ("_fs2" if "preprocess.frame_skip=2" in job.overrides else "")
 
 
 def ladder_table(out: Path, base: dict[str, Any], group: str, also: dict[str, str] | None = None) -> list[str]:
@@ -117,7 +135,7 @@ def ladder_table(out: Path, base: dict[str, Any], group: str, also: dict[str, st
              "| random | expert | DQN / expert | (DQN - random) / (expert - random) |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in (r for r in ROWS if r in by_row):
-        runs, b = finished(by_row[row], out), base.get(by_row[row].name, base.get(row, {}))  # (own key: frame skip 2)
+        runs, b = finished(by_row[row], out), base.get(baseline_key(by_row[row]), {})
         scores = [r["return_mean"] for r in runs]
         rnd, exp = b.get("random", {}).get("return_mean"), b.get("expert", {}).get("return_mean")
         frac = [s / exp for s in scores] if exp else []
@@ -175,7 +193,7 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> list[str]:
                 h = r["history"]
                 ax.plot([e["step"] for e in h], [e["return_mean"] for e in h], "-", color=colours[job.note],
                         label=f"DQN from {job.note}" if i == 0 else None)
-        b = base.get(by[("pixels", row)].name, base.get(row))  # the pixel row's rate (its own key: frame skip 2)
+        b = base.get(baseline_key(by[("pixels", row)]))  # at the pixel row's control rate
         for name, colour in (("expert", "green"), ("random", "red")):
             if b:
                 ax.axhline(b[name]["return_mean"], color=colour, ls=":", label=name)

@@ -90,7 +90,7 @@ def frame_skip_table(out: Path, base: dict[str, Any]) -> list[str]:
     return runs_table(out, base, "level 2, pixels, the aux preset, game time in steps of 4 frames", (
         ("pix84_level2_aux1", "frame skip 4 (the preset before, 100k agent steps)", 4),
         ("pix84_level2_aux1_fs2", "frame skip 2 (the preset now, 200k agent steps)", 2)),
-        (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level2", BASE), ("pix84_level2_aux1_fs2", AT_FS2)))
+        (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level2", BASE), ("level2_fs2", AT_FS2)))
 
 
 def level3_fs2_table(out: Path, base: dict[str, Any]) -> list[str]:
@@ -100,7 +100,7 @@ def level3_fs2_table(out: Path, base: dict[str, Any]) -> list[str]:
     return runs_table(out, base, "level 3, pixels, frame skip 2, agent steps", (
         ("pix84_level3_fs2", "100k agent steps (half the preset's game time)", 0),
         ("pix84_level3_fs2_long", "200k agent steps (the preset's game time)", 0)),
-        LONG_MARKS, 160_000, (("level3", BASE + " at frame skip 4"), ("pix84_level3_fs2_long", AT_FS2)))
+        LONG_MARKS, 160_000, (("level3", BASE + " at frame skip 4"), ("level3_fs2", AT_FS2)))
 
 
 def level4_fs2_table(out: Path, base: dict[str, Any]) -> list[str]:
@@ -109,4 +109,4 @@ def level4_fs2_table(out: Path, base: dict[str, Any]) -> list[str]:
     return runs_table(out, base, "level 4, pixels, the preset, agent steps", (
         ("pix84_level4_aux1", "frame skip 4 (the preset, 100k agent steps)", 0),
         ("pix84_level4_fs2", "frame skip 2, epsilon over 80k: `preprocess.frame_skip=2 agent.exploration_fraction=0.8`", 0)),
-        (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level4", BASE), ("pix84_level4_fs2", AT_FS2)))
+        (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level4", BASE), ("level4_fs2", AT_FS2)))

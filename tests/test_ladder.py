@@ -474,7 +474,7 @@ def test_the_frame_skip_table_puts_frame_skip_2_evaluations_at_the_same_game_tim
     write("pix84_level2_aux1", 0, [float(i) for i in range(10)], 0.70)
     write("pix84_level2_aux1_fs2", 1, [float(i) for i in range(20)], 0.80)  # agent steps 10k ... 200k
     base = {"level2": {"random": {"return_mean": -4.3}, "expert": {"return_mean": 15.5}},
-            "pix84_level2_aux1_fs2": {"random": {"return_mean": -3.9}, "expert": {"return_mean": 16.2}}}
+            "level2_fs2": {"random": {"return_mean": -3.9}, "expert": {"return_mean": 16.2}}}
     lines = frame_skip_table(tmp_path, base)
     assert lines[2] == ("| frame skip 4 (the preset before, 100k agent steps) | 0 | 1.0 | 3.0 | 5.0 | 7.0 | 9.0 | 9.0 (100k) "
                         "| 70% | 7.0 |")
@@ -494,7 +494,7 @@ def test_the_level3_frame_skip_2_table_sets_the_200k_run_under_the_100k_run_in_a
     write("pix84_level3_fs2", 0, [float(i) for i in range(10)], 0.82)
     write("pix84_level3_fs2_long", 0, [float(i) for i in range(20)], 0.85)
     base = {"level3": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 24.0}},
-            "pix84_level3_fs2_long": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 22.2}}}
+            "level3_fs2": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 22.2}}}
     lines = level3_fs2_table(tmp_path, base)
     assert lines[0].endswith("| best (step) | good caught, last | mean at 160k-200k |")
     assert lines[2] == "| 100k agent steps (half the preset's game time) | 0 | 4.0 | 9.0 |  |  |  |  |  | 9.0 (100k) | 82% |  |"
@@ -627,7 +627,7 @@ def test_the_curves_draw_random_and_the_expert_at_the_pixel_rows_frame_skip(tmp_
     monkeypatch.setattr(matplotlib.axes.Axes, "axhline",
                         lambda ax, y, *a, **k: (drawn.append(y), original(ax, y, *a, **k))[1])
     base = {"level3": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 24.0}},
-            "pix84_level3_fs2_long": {"random": {"return_mean": -4.8}, "expert": {"return_mean": 22.2}},
+            "level3_fs2": {"random": {"return_mean": -4.8}, "expert": {"return_mean": 22.2}},
             "level5": {"random": {"return_mean": -4.7}, "expert": {"return_mean": 5.8}}}
     curves(tmp_path, base, tmp_path / "curves.png")
     assert sorted(drawn) == [-4.8, -4.7, 5.8, 22.2]
@@ -714,3 +714,41 @@ def test_the_aux_table_cuts_the_200k_preset_runs_at_100k_beside_the_aux_runs(tmp
                         "| -1.0 (10k) | -10% | -8.0 |")
     assert lines[8].startswith("| random / scripted expert | | -4.3 / 15.5 |") and len(lines) == 9
     assert all(line.count("|") == lines[0].count("|") for line in lines)
+
+
+def test_one_baseline_key_per_level_and_frame_skip():
+    """benchmarks/ladder.baseline_key: every job of a level at frame skip 2 shares one random/expert
+    evaluation (``<row>_fs2``), the pixel rows at frame skip 4 theirs (``<row>``), and the jobs that
+    change the level (ablation, level 5's diagnostics) their own name."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder import baseline_key
+    from ladder_jobs import jobs
+
+    named = {j.name: j for j in jobs()}
+    assert {baseline_key(named[n]) for n in ("pix84_level3_fs2", "pix84_level3_fs2_long")} == {"level3_fs2"}
+    assert {baseline_key(named[n]) for n in ("pix84_level4_fs2", "pix84_level4_fs2_long")} == {"level4_fs2"}
+    assert baseline_key(named["pix84_level2_aux1_fs2"]) == "level2_fs2"
+    assert baseline_key(named["pix_level1_main"]) == "level1"
+    assert baseline_key(named["diag5_nopegs"]) == "diag5_nopegs"
+    keys = {baseline_key(j) for j in jobs() if j.group in ("pixels", "ablation", "level5diag") or "fs2" in baseline_key(j)}
+    assert {"level1", "level2_fs2", "level3_fs2", "level4", "level4_fs2", "level5", "arena2x"} <= keys
+
+
+def test_the_baselines_cover_each_row_at_frame_skip_4_and_2(tmp_path, monkeypatch):
+    """benchmarks/ladder.baselines: a row whose jobs decide every 2 frames gets its random/expert at
+    frame skip 2 and at 4 (level 3's older tables read the latter), each played at that rate."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import ladder
+    from ladder_jobs import use_record
+
+    import orbcatch.envs.expert as expert
+
+    use_record(None)
+    played = []
+    monkeypatch.setattr(expert, "evaluate_policy",
+                        lambda name, **kw: played.append((name, kw["frame_skip"])) or {"return_mean": float(kw["frame_skip"])})
+    base = ladder.baselines(tmp_path)
+    assert base["level3_fs2"]["expert"]["return_mean"] == 2.0 and base["level3"]["expert"]["return_mean"] == 4.0
+    assert base["level4_fs2"]["random"]["return_mean"] == 2.0 and base["level4"]["random"]["return_mean"] == 4.0
+    assert played.count(("expert", 2)) == 3  # levels 2, 3 and 4 at frame skip 2, once each
+    assert json.loads((tmp_path / "baselines.json").read_text()).keys() == base.keys()
