@@ -4,7 +4,8 @@ past its budget, or at a finer control rate for the same game time, beside its o
 * ``long_table``, ``drq_long_table``, ``aux_long_table``: level 2's presets to 200k-250k steps;
 * ``frame_skip_table``: level 2's aux preset with a decision every 2 frames instead of 4, its
   evaluations put at the same game time (agent steps x frame skip / 4);
-* ``level3_fs2_table``, ``level4_fs2_table``: the level-3 and level-4 presets at frame skip 2.
+* ``fs2_long_table``: the level-3 or level-4 preset at frame skip 2 for 100k and 200k agent steps;
+* ``level4_fs2_table``: level 4's preset at frame skip 4 and 2 for 100k agent steps.
 
 Each is a ``runs_table``: jobs' seeds as rows, evaluations at marks, a late mean, random / expert.
 """
@@ -93,14 +94,14 @@ def frame_skip_table(out: Path, base: dict[str, Any]) -> list[str]:
         (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level2", BASE), ("level2_fs2", AT_FS2)))
 
 
-def level3_fs2_table(out: Path, base: dict[str, Any]) -> list[str]:
-    """Level 3's preset at frame skip 2 in agent steps: 100k (epsilon over 80k, half the preset's game
-    time) and 200k (the preset's game time, epsilon over the same 80k: its first 100k steps are the
-    100k run's), each run's mean of its evaluations from 160k on."""
-    return runs_table(out, base, "level 3, pixels, frame skip 2, agent steps", (
-        ("pix84_level3_fs2", "100k agent steps (half the preset's game time)", 0),
-        ("pix84_level3_fs2_long", "200k agent steps (the preset's game time)", 0)),
-        LONG_MARKS, 160_000, (("level3", BASE + " at frame skip 4"), ("level3_fs2", AT_FS2)))
+def fs2_long_table(out: Path, base: dict[str, Any], row: str) -> list[str]:
+    """Level 3's or level 4's preset at frame skip 2 in agent steps: 100k (epsilon over 80k, half the
+    preset's game time) and 200k (the preset's game time, epsilon over the same 80k: its first 100k
+    steps are the 100k run's), each run's mean of its evaluations from 160k on."""
+    return runs_table(out, base, f"{row[:-1]} {row[-1]}, pixels, frame skip 2, agent steps", (
+        (f"pix84_{row}_fs2", "100k agent steps (half the preset's game time)", 0),
+        (f"pix84_{row}_fs2_long", "200k agent steps (the preset's game time)", 0)),
+        LONG_MARKS, 160_000, ((row, BASE + " at frame skip 4"), (f"{row}_fs2", AT_FS2)))
 
 
 def level4_fs2_table(out: Path, base: dict[str, Any]) -> list[str]:

@@ -484,18 +484,22 @@ def test_the_frame_skip_table_puts_frame_skip_2_evaluations_at_the_same_game_tim
     assert lines[5].startswith("| random / at frame skip 2 | | -3.9 / 16.2 |") and len(lines) == 6
 
 
-def test_the_level3_frame_skip_2_table_sets_the_200k_run_under_the_100k_run_in_agent_steps(tmp_path):
-    """benchmarks/ladder_long.level3_fs2_table: both frame-skip-2 jobs in agent steps (no re-count),
+@pytest.mark.parametrize("row", ["level3", "level4"])
+def test_the_frame_skip_2_table_sets_the_200k_run_under_the_100k_run_in_agent_steps(tmp_path, row):
+    """benchmarks/ladder_long.fs2_long_table: both frame-skip-2 jobs in agent steps (no re-count),
     the 100k run's cells past 100k empty and its late mean blank; random / expert at each rate."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from ladder_long import level3_fs2_table
+    from ladder_long import fs2_long_table
 
     write = partial(_write_scores, tmp_path)
-    write("pix84_level3_fs2", 0, [float(i) for i in range(10)], 0.82)
-    write("pix84_level3_fs2_long", 0, [float(i) for i in range(20)], 0.85)
-    base = {"level3": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 24.0}},
-            "level3_fs2": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 22.2}}}
-    lines = level3_fs2_table(tmp_path, base)
+    write(f"pix84_{row}_fs2", 0, [float(i) for i in range(10)], 0.82)
+    write(f"pix84_{row}_fs2_long", 0, [float(i) for i in range(20)], 0.85)
+    other = "level4" if row == "level3" else "level3"
+    write(f"pix84_{other}_fs2_long", 1, [float(i) for i in range(20)], 0.81)  # not in this level's table
+    base = {row: {"random": {"return_mean": -4.9}, "expert": {"return_mean": 24.0}},
+            f"{row}_fs2": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 22.2}}}
+    lines = fs2_long_table(tmp_path, base, row)
+    assert lines[0].startswith(f"| level {row[-1]}, pixels, frame skip 2, agent steps |")
     assert lines[0].endswith("| best (step) | good caught, last | mean at 160k-200k |")
     assert lines[2] == "| 100k agent steps (half the preset's game time) | 0 | 4.0 | 9.0 |  |  |  |  |  | 9.0 (100k) | 82% |  |"
     assert lines[3] == ("| 200k agent steps (the preset's game time) | 0 | 4.0 | 9.0 | 11.0 | 13.0 | 15.0 | 17.0 | 19.0 "
