@@ -36,6 +36,7 @@ from torch.utils.flop_counter import FlopCounterMode  # noqa: E402
 
 from orbcatch.config.build import env_factory, vector_env  # noqa: E402
 from orbcatch.config.compose import compose_config  # noqa: E402
+from orbcatch.dqn.aux_state import state_targets  # noqa: E402
 from orbcatch.dqn.build import dqn_agent, replay_memory  # noqa: E402
 from orbcatch.dqn.networks import ConvQNetwork  # noqa: E402
 from orbcatch.experiment.process import configure_process  # noqa: E402
@@ -101,6 +102,7 @@ def filled_memory(cfg, steps: int):
     envs = vector_env(env_factory(cfg), 1)
     memory = replay_memory(cfg, envs.single_observation_space, 1)
     obs, _ = envs.reset(seed=cfg.seed)
+    aux = state_targets(envs) if memory.aux_dim else None  # the aux state loss's x(s), as the loop stores it
     rng = np.random.default_rng(0)
     for _ in range(steps):
         actions = rng.integers(0, envs.single_action_space.n, 1)
@@ -109,8 +111,9 @@ def filled_memory(cfg, steps: int):
         if "_final_obs" in infos:
             for i in np.flatnonzero(infos["_final_obs"]):
                 real_next[i] = infos["final_obs"][i]
-        memory.add(obs, actions, rewards, real_next, terminated, truncated)
+        memory.add(obs, actions, rewards, real_next, terminated, truncated, aux)
         obs = next_obs
+        aux = state_targets(envs) if memory.aux_dim else None
     envs.close()
     return memory, envs.single_observation_space.shape, int(envs.single_action_space.n)
 
