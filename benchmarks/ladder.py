@@ -64,6 +64,7 @@ from ladder_long import (  # noqa: E402
     drq_long_table,
     frame_skip_table,
     fs2_long_table,
+    fs2_why_table,
     level4_fs2_table,
     long_table,
 )
@@ -262,6 +263,7 @@ def collect(out: Path, images: Path) -> str:
             "## The aux preset of level 2 at frame skip 2, the same game time", *frame_skip_table(out, base), "",
             "## Level 3 with level 2's 84x84 recipe", *recipe_table(out, base, "level3", LEVEL3_RECIPES), "",
             "## Level 3 at frame skip 2", *fs2_long_table(out, base, "level3"), "",
+            "## What in frame skip 2 lifts level 3: one setting of frame skip 4 put back", *fs2_why_table(out, base), "",
             "## Level 4 at frame skip 2", *level4_fs2_table(out, base), "",
             "## Goal cue, paired, at frame skip 2 (level 4, pixels, 50 episodes)",
             *paired_cue_table(out, job="pix84_level4_fs2"), "",

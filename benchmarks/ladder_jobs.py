@@ -260,6 +260,16 @@ def jobs() -> list[Job]:
                    ("experiment=level4", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
                     "total_steps=200000"), seeds=(0, 1, 2),
                    note="the level-4 preset at frame skip 2, the same game time"))
+    # which part of frame skip 2 lifts level 3: its 100k run (pix84_level3_fs2) with one thing put back
+    # as frame skip 4 has it: epsilon over 40k agent steps (frame skip 4's schedule in agent steps, not
+    # in frames), gamma 0.995 (0.99 per 4 frames: frame skip 4's horizon in frames)
+    for name, change, note in (("eps40k", ("agent.exploration_fraction=0.4",), "epsilon over 40k agent steps"),
+                               ("g0995", ("agent.exploration_fraction=0.8", "agent.gamma=0.995"),
+                                "gamma 0.995 (frame skip 4's horizon in frames)")):
+        out.append(Job(f"pix84_level3_fs2_{name}", "fs2why", "level3",
+                       ("experiment=level3", "preprocess.frame_skip=2", *change),
+                       seeds=(0, 1, 2), note=f"the level-3 preset at frame skip 2, 100k agent steps, {note}",
+                       extra={"change": change[-1]}))
     # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
     out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
                    seeds=(0, 1, 2), note="the level-3 preset with epsilon over the first 20k steps"))

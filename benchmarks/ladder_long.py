@@ -5,7 +5,8 @@ past its budget, or at a finer control rate for the same game time, beside its o
 * ``frame_skip_table``: level 2's aux preset with a decision every 2 frames instead of 4, its
   evaluations put at the same game time (agent steps x frame skip / 4);
 * ``fs2_long_table``: the level-3 or level-4 preset at frame skip 2 for 100k and 200k agent steps;
-* ``level4_fs2_table``: level 4's preset at frame skip 4 and 2 for 100k agent steps.
+* ``level4_fs2_table``: level 4's preset at frame skip 4 and 2 for 100k agent steps;
+* ``fs2_why_table``: level 3's 100k run at frame skip 2 with one of frame skip 4's settings put back.
 
 Each is a ``runs_table``: jobs' seeds as rows, evaluations at marks, a late mean, random / expert.
 """
@@ -111,3 +112,14 @@ def level4_fs2_table(out: Path, base: dict[str, Any]) -> list[str]:
         ("pix84_level4_aux1", "frame skip 4 (the preset, 100k agent steps)", 0),
         ("pix84_level4_fs2", "frame skip 2, epsilon over 80k: `preprocess.frame_skip=2 agent.exploration_fraction=0.8`", 0)),
         (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level4", BASE), ("level4_fs2", AT_FS2)))
+
+
+def fs2_why_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 3 at frame skip 2, 100k agent steps, beside its runs with one setting as frame skip 4 has
+    it (group ``fs2why``: epsilon's schedule in agent steps, the discount's horizon in frames), each
+    run's mean of its evaluations from 60k on."""
+    named = {j.name: j for j in jobs()}
+    variants = tuple((j.name, f"{j.note.split(', ')[-1]}: `{j.extra['change']}`", 0) for j in named.values() if j.group == "fs2why")
+    return runs_table(out, base, "level 3, pixels, frame skip 2, 100k agent steps", (
+        ("pix84_level3_fs2", "frame skip 2, epsilon over 80k (pix84_level3_fs2)", 0), *variants),
+        (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level3_fs2", AT_FS2),))

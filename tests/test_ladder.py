@@ -756,3 +756,27 @@ def test_the_baselines_cover_each_row_at_frame_skip_4_and_2(tmp_path, monkeypatc
     assert base["level4_fs2"]["random"]["return_mean"] == 2.0 and base["level4"]["random"]["return_mean"] == 4.0
     assert played.count(("expert", 2)) == 3  # levels 2, 3 and 4 at frame skip 2, once each
     assert json.loads((tmp_path / "baselines.json").read_text()).keys() == base.keys()
+
+
+def test_the_fs2_why_table_sets_each_variant_under_the_frame_skip_2_run(tmp_path):
+    """benchmarks/ladder_long.fs2_why_table: the level-3 frame-skip-2 run, then a row per run of group
+    fs2why labelled with its one change, which composes to the 100k run with exactly that changed."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_jobs import compose, jobs, use_record
+    from ladder_long import fs2_why_table
+
+    use_record(None)
+    named = {j.name: j for j in jobs()}
+    ref = OmegaConf.to_container(compose(named["pix84_level3_fs2"].overrides), resolve=True)
+    for name, key, value in (("pix84_level3_fs2_eps40k", "exploration_fraction", 0.4), ("pix84_level3_fs2_g0995", "gamma", 0.995)):
+        cfg = OmegaConf.to_container(compose(named[name].overrides), resolve=True)
+        assert cfg["agent"].pop(key) == value and ref["agent"][key] != value
+        assert {k: v for k, v in ref["agent"].items() if k != key} == cfg["agent"] and cfg["preprocess"] == ref["preprocess"]
+    write = partial(_write_scores, tmp_path)
+    write("pix84_level3_fs2", 0, [float(i) for i in range(10)], 0.82)
+    write("pix84_level3_fs2_g0995", 1, [10.0 - i for i in range(10)], 0.50)
+    lines = fs2_why_table(tmp_path, {"level3_fs2": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 22.2}}})
+    assert lines[2] == "| frame skip 2, epsilon over 80k (pix84_level3_fs2) | 0 | 1.0 | 3.0 | 5.0 | 7.0 | 9.0 | 9.0 (100k) | 82% | 7.0 |"
+    assert lines[3] == ("| gamma 0.995 (frame skip 4's horizon in frames): `agent.gamma=0.995` | 1 | 9.0 | 7.0 | 5.0 | 3.0 "
+                        "| 1.0 | 10.0 (10k) | 50% | 3.0 |")
+    assert lines[4].startswith("| random / at frame skip 2 | | -4.9 / 22.2 |") and len(lines) == 5
