@@ -199,7 +199,8 @@ def jobs() -> list[Job]:
     # whose state vector holds the goal (the head must read the band to predict it)
     out.append(Job("pix84_level2_aux3", "aux", "level2", ("experiment=level2", "agent.aux_state_weight=3.0"),
                    seeds=(0, 1, 2), note="the level-2 preset with the auxiliary state loss, lambda 3"))
-    # level 4's: 3 seeds above DrQ's 3 on the paired cue episodes, the level-4 preset since, its pixel row
+    # level 4's: 3 seeds above DrQ's 3 on the paired cue episodes, the level-4 preset from 2026-12-24 to
+    # 2026-12-25 (frame skip 4, 100k steps), its pixel row until frame skip 2
     out.append(Job("pix84_level4_aux1", "pixels", "level4", ("experiment=level4", *RECIPE3, "agent.aux_state_weight=1.0"),
                    seeds=(0, 1, 2), note="the level-4 preset: DrQ's pairing and the auxiliary state loss"))
     # its twin trained without the band: does the aux run's score come from reading the band?
@@ -255,8 +256,9 @@ def jobs() -> list[Job]:
                     "agent.exploration_fraction=0.8"), seeds=(0, 1, 2),
                    note="the level-4 preset at frame skip 2, 100k agent steps"))
     # the same for the preset's full game time: 200k agent steps, epsilon over the same 80k (0.4 of
-    # 200k), so that its first 100k steps are the run above step for step (level 3's second job)
-    out.append(Job("pix84_level4_fs2_long", "long", "level4",
+    # 200k), so that its first 100k steps are the run above step for step (level 3's second job);
+    # the level-4 preset since 2026-12-25, its pixel row
+    out.append(Job("pix84_level4_fs2_long", "pixels", "level4",
                    ("experiment=level4", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
                     "total_steps=200000"), seeds=(0, 1, 2),
                    note="the level-4 preset at frame skip 2, the same game time"))
@@ -331,10 +333,10 @@ def _pin_aux(job: Job) -> Job:
 
 
 def _pin_fs4(job: Job) -> Job:
-    """A level-2 or level-3 job that does not set the frame skip or the budget runs at its preset's
-    before the preset took frame skip 2 (level 2 on 2026-12-24, level 3 on 2026-12-25): a decision
-    every 4 frames, 100k steps."""
-    if not {"experiment=level2", "experiment=level3"} & set(job.overrides):
+    """A level-2, -3 or -4 job that does not set the frame skip or the budget runs at its preset's
+    before the preset took frame skip 2 (level 2 on 2026-12-24, levels 3 and 4 on 2026-12-25): a
+    decision every 4 frames, 100k steps."""
+    if not {"experiment=level2", "experiment=level3", "experiment=level4"} & set(job.overrides):
         return job
     pins = [pin for key, pin in (("preprocess.frame_skip=", "preprocess.frame_skip=4"), ("total_steps=", "total_steps=100000"))
             if not any(o.startswith(key) for o in job.overrides)]

@@ -22,7 +22,7 @@ from orbcatch.envs.render import ORB_COLOURS
 
 ROOT = Path(__file__).resolve().parents[1]
 PRESETS = {"level2": 2, "level3": 3, "level4": 4, "level5": 5, "arena2x": 2}
-STEPS = {"level2": 200_000, "level3": 200_000, "level4": 100_000, "level5": 50_000, "arena2x": 40_000}
+STEPS = {"level2": 200_000, "level3": 200_000, "level4": 200_000, "level5": 50_000, "arena2x": 40_000}
 TINY = ["total_steps=200", "agent.learning_starts=100", "agent.buffer_size=500", "eval.every_steps=0",
         "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0", "torch_threads=1", "progress=false"]
 
@@ -54,7 +54,7 @@ def test_preset_composes_to_its_level_and_measured_budget(name):
     assert (cfg.agent.batch_size, cfg.agent.augment) == ((128, "random_shift") if drq else (32, None))
     aux = name in ("level2", "level4")  # the auxiliary state loss, 3 seeds ahead of DrQ alone (docs/ladder.md)
     assert cfg.agent.aux_state_weight == (1.0 if aux else 0.0)
-    fs2 = name in ("level2", "level3")  # a decision every 2 frames, 200k agent steps: 3 seeds ahead of frame skip 4
+    fs2 = name in ("level2", "level3", "level4")  # a decision every 2 frames, 200k agent steps: ahead of frame skip 4
     assert cfg.preprocess.frame_skip == (2 if fs2 else 4)
 
 
@@ -201,7 +201,8 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert cfg("pix_level4_nocue").env.kwargs.level.show_goal_cue is False
     assert cfg("state_level4").agent.augment is None and cfg("cuestate_level4_shown").agent.augment is None
     # level 3's recipe on level 4: the preset until it took the auxiliary state loss (2026-12-24)
-    new4, preset = cfg("pix84_level4_b128shift"), compose_config(["experiment=level4", "seed=0"])
+    new4 = cfg("pix84_level4_b128shift")
+    preset = compose_config(["experiment=level4", "preprocess.frame_skip=4", "total_steps=100000", "seed=0"])
     assert preset.agent.aux_state_weight == 1.0 and new4.agent.aux_state_weight == 0.0
     drq4 = OmegaConf.to_container(new4, resolve=True)
     drq4["agent"]["aux_state_weight"] = 1.0
@@ -242,9 +243,19 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     want3["total_steps"], want3["agent"]["exploration_fraction"] = 100_000, 0.8
     assert short3 == want3 and 0.8 * 100_000 == now3.agent.exploration_fraction * now3.total_steps
     assert (cfg("pix_level3").total_steps, cfg("pix84_level3_aux1").total_steps) == (80_000, 100_000)
-    aux4 = OmegaConf.to_container(cfg("pix84_level4_aux1"), resolve=True)  # the preset now
+    aux4 = OmegaConf.to_container(cfg("pix84_level4_aux1"), resolve=True)  # the preset at frame skip 4
     want4 = OmegaConf.to_container(preset, resolve=True)
     assert aux4 == want4
+    # 2026-12-25: level 4's preset took frame skip 2 for 200k agent steps; its runs before pin 4 and 100k
+    fs2_4, now4 = cfg("pix84_level4_fs2_long"), compose_config(["experiment=level4", "seed=0"])
+    assert OmegaConf.to_container(fs2_4, resolve=True) == OmegaConf.to_container(now4, resolve=True)
+    assert (now4.preprocess.frame_skip, now4.total_steps, now4.agent.exploration_fraction) == (2, 200_000, 0.4)
+    short4 = OmegaConf.to_container(cfg("pix84_level4_fs2"), resolve=True)  # its first 100k steps are the 200k run's
+    want_short4 = OmegaConf.to_container(now4, resolve=True)
+    want_short4["total_steps"], want_short4["agent"]["exploration_fraction"] = 100_000, 0.8
+    assert short4 == want_short4
+    for name in ("pix84_level4_b128shift", "pix84_level4_b128shift_nocue", "pix84_level4_aux1_nocue", "pix_level4"):
+        assert cfg(name).preprocess.frame_skip == 4, name
     # its twin: only the band differs (the state the aux head predicts then hides the goal as well)
     twin4 = OmegaConf.to_container(cfg("pix84_level4_aux1_nocue"), resolve=True)
     want4["env"]["kwargs"]["level"]["show_goal_cue"] = False
@@ -607,11 +618,11 @@ def test_the_curves_label_each_group_once_whichever_seeds_were_run(tmp_path):
     from ladder_jobs import use_record
 
     use_record(None)
-    run = tmp_path / "pix84_level4_aux1_s2"
+    run = tmp_path / "pix84_level4_fs2_long_s2"
     run.mkdir()
     (run / "eval.json").write_text(json.dumps({"history": [{"step": 10_000, "return_mean": -4.0},
                                                             {"step": 20_000, "return_mean": -3.0}]}))
-    base = {"level4": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.6}}}
+    base = {"level4_fs2": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.6}}}
     labels = curves(tmp_path, base, tmp_path / "curves.png")
     assert labels == ["DQN from pixels", "expert", "random"]
     assert (tmp_path / "curves.png").stat().st_size > 10_000
