@@ -271,7 +271,7 @@ def jobs() -> list[Job]:
         out.append(Job(f"pix84_level3_fs2_{name}", "fs2why", "level3",
                        ("experiment=level3", "preprocess.frame_skip=2", *change),
                        seeds=(0, 1, 2), note=f"the level-3 preset at frame skip 2, 100k agent steps, {note}",
-                       extra={"change": change[-1]}))
+                       extra={"change": change[-1], "what": note}))
     # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
     out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
                    seeds=(0, 1, 2), note="the level-3 preset with epsilon over the first 20k steps"))

@@ -119,7 +119,7 @@ def fs2_why_table(out: Path, base: dict[str, Any]) -> list[str]:
     it (group ``fs2why``: epsilon's schedule in agent steps, the discount's horizon in frames), each
     run's mean of its evaluations from 60k on."""
     named = {j.name: j for j in jobs()}
-    variants = tuple((j.name, f"{j.note.split(', ')[-1]}: `{j.extra['change']}`", 0) for j in named.values() if j.group == "fs2why")
+    variants = tuple((j.name, f"{j.extra['what']}: `{j.extra['change']}`", 0) for j in named.values() if j.group == "fs2why")
     return runs_table(out, base, "level 3, pixels, frame skip 2, 100k agent steps", (
         ("pix84_level3_fs2", "frame skip 2, epsilon over 80k (pix84_level3_fs2)", 0), *variants),
         (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level3_fs2", AT_FS2),))
