@@ -264,14 +264,27 @@ def jobs() -> list[Job]:
                    note="the level-4 preset at frame skip 2, the same game time"))
     # which part of frame skip 2 lifts level 3: its 100k run (pix84_level3_fs2) with one thing put back
     # as frame skip 4 has it: epsilon over 40k agent steps (frame skip 4's schedule in agent steps, not
-    # in frames), gamma 0.995 (0.99 per 4 frames: frame skip 4's horizon in frames)
+    # in frames), gamma 0.995 (0.99 per 4 frames: frame skip 4's horizon in frames), and in frames the
+    # stack's span (8 frames of 2 = 16 frames), the n-step return's (6 steps of 2 = 12 frames) and the
+    # target network's interval (2000 agent steps = 4000 frames)
+    eps80k = "agent.exploration_fraction=0.8"
     for name, change, note in (("eps40k", ("agent.exploration_fraction=0.4",), "epsilon over 40k agent steps"),
-                               ("g0995", ("agent.exploration_fraction=0.8", "agent.gamma=0.995"),
-                                "gamma 0.995 (frame skip 4's horizon in frames)")):
+                               ("g0995", (eps80k, "agent.gamma=0.995"), "gamma 0.995 (frame skip 4's horizon in frames)"),
+                               ("stack8", (eps80k, "preprocess.frame_stack=8"),
+                                "8 stacked frames (frame skip 4's 16 frames of history)"),
+                               ("nstep6", (eps80k, "agent.n_step=6"), "6-step returns (frame skip 4's 12 frames)"),
+                               ("target2k", (eps80k, "agent.target_update_interval=2000"),
+                                "the target synced every 2000 agent steps (frame skip 4's 4000 frames)")):
         out.append(Job(f"pix84_level3_fs2_{name}", "fs2why", "level3",
                        ("experiment=level3", "preprocess.frame_skip=2", *change),
                        seeds=(0, 1, 2), note=f"the level-3 preset at frame skip 2, 100k agent steps, {note}",
                        extra={"change": change[-1], "what": note}))
+    # level 4's preset run on: 320k agent steps, epsilon over the same 80k (0.25 of 320k), so that its
+    # first 200k steps are pix84_level4_fs2_long step for step
+    out.append(Job("pix84_level4_fs2_320k", "long", "level4",
+                   ("experiment=level4", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
+                    "total_steps=320000", "agent.exploration_fraction=0.25"), seeds=(0, 1, 2),
+                   note="the level-4 preset at frame skip 2, run on to 320k agent steps"))
     # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
     out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
                    seeds=(0, 1, 2), note="the level-3 preset with epsilon over the first 20k steps"))
@@ -301,6 +314,12 @@ def jobs() -> list[Job]:
     out.append(Job("pix84x168_arena2x_b128shift", "drq_wide", "arena2x",
                    (*ARENA2X, *RECIPE3, *wide), seeds=(0, 1, 2),
                    note="pixels 84x168 (square pixels), DrQ's pairing"))
+    # the arena (level 2's orbs, 2x wide) with level 2's preset: frame skip 2 for 200k agent steps,
+    # DrQ's pairing and the aux loss, against level 3's recipe at frame skip 4 above
+    out.append(Job("pix84_arena2x_fs2aux", "drq_wide", "arena2x",
+                   (*ARENA2X, *(o for o in RECIPE3 if not o.startswith("total_steps=")), "total_steps=200000",
+                    "agent.aux_state_weight=1.0", "preprocess.frame_skip=2"),
+                   seeds=(0, 1, 2), note="pixels 84x84, level 2's preset: frame skip 2, DrQ's pairing, the aux loss"))
     # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
     # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
     for row in ("level3", "level4", "level5", "arena2x"):
