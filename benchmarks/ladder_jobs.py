@@ -280,10 +280,11 @@ def jobs() -> list[Job]:
                        seeds=(0, 1, 2), note=f"the level-3 preset at frame skip 2, 100k agent steps, {note}",
                        extra={"change": change[-1], "what": note}))
     # level 4's preset run on: 320k agent steps, epsilon over the same 80k (0.25 of 320k), so that its
-    # first 200k steps are pix84_level4_fs2_long step for step
+    # first 200k steps are pix84_level4_fs2_long step for step; its checkpoints keep the replay memory,
+    # so that resume=<its run dir> total_steps=<more> goes on as the same run
     out.append(Job("pix84_level4_fs2_320k", "long", "level4",
                    ("experiment=level4", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
-                    "total_steps=320000", "agent.exploration_fraction=0.25"), seeds=(0, 1, 2),
+                    "total_steps=320000", "agent.exploration_fraction=0.25", "checkpoint.save_replay=true"), seeds=(0, 1, 2),
                    note="the level-4 preset at frame skip 2, run on to 320k agent steps"))
     # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
     out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
