@@ -254,6 +254,19 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     want_short4 = OmegaConf.to_container(now4, resolve=True)
     want_short4["total_steps"], want_short4["agent"]["exploration_fraction"] = 100_000, 0.8
     assert short4 == want_short4
+    # the preset run on to 320k: its first 200k steps are the 200k run's (epsilon over the same 80k)
+    run_on4 = OmegaConf.to_container(cfg("pix84_level4_fs2_320k"), resolve=True)
+    want_short4["total_steps"], want_short4["agent"]["exploration_fraction"] = 320_000, 0.25
+    want_short4["checkpoint"]["save_replay"] = True
+    assert run_on4 == want_short4 and int(0.25 * 320_000) == int(now4.agent.exploration_fraction * now4.total_steps) == 80_000
+    # the arena with level 2's preset: only the arena's width and its orbs differ
+    arena = OmegaConf.to_container(cfg("pix84_arena2x_fs2aux"), resolve=True)
+    level2 = OmegaConf.to_container(now2, resolve=True)
+    for c in (arena, level2):
+        c["preset"]["name"] = c["env"]["kwargs"]["level"]["name"] = None
+    assert (arena["env"]["kwargs"]["level"].pop("arena_scale"), arena["env"]["kwargs"]["level"].pop("max_orbs")) == (2.0, 5)
+    assert (level2["env"]["kwargs"]["level"].pop("arena_scale"), level2["env"]["kwargs"]["level"].pop("max_orbs")) == (1.0, 3)
+    assert arena == level2
     for name in ("pix84_level4_b128shift", "pix84_level4_b128shift_nocue", "pix84_level4_aux1_nocue", "pix_level4"):
         assert cfg(name).preprocess.frame_skip == 4, name
     # its twin: only the band differs (the state the aux head predicts then hides the goal as well)
@@ -779,10 +792,17 @@ def test_the_fs2_why_table_sets_each_variant_under_the_frame_skip_2_run(tmp_path
     use_record(None)
     named = {j.name: j for j in jobs()}
     ref = OmegaConf.to_container(compose(named["pix84_level3_fs2"].overrides), resolve=True)
-    for name, key, value in (("pix84_level3_fs2_eps40k", "exploration_fraction", 0.4), ("pix84_level3_fs2_g0995", "gamma", 0.995)):
-        cfg = OmegaConf.to_container(compose(named[name].overrides), resolve=True)
-        assert cfg["agent"].pop(key) == value and ref["agent"][key] != value
-        assert {k: v for k, v in ref["agent"].items() if k != key} == cfg["agent"] and cfg["preprocess"] == ref["preprocess"]
+    # (name, section, key, the frame-skip-2 run's value, frame skip 4's put back)
+    variants = (("eps40k", "agent", "exploration_fraction", 0.8, 0.4), ("g0995", "agent", "gamma", 0.99, 0.995),
+                ("stack8", "preprocess", "frame_stack", 4, 8), ("nstep6", "agent", "n_step", 3, 6),
+                ("target2k", "agent", "target_update_interval", 1000, 2000))
+    for name, section, key, before, value in variants:
+        cfg = OmegaConf.to_container(compose(named[f"pix84_level3_fs2_{name}"].overrides), resolve=True)
+        assert (ref[section][key], cfg[section].pop(key)) == (before, value), name
+        ref_rest = {k: v for k, v in ref[section].items() if k != key}
+        assert ref_rest == cfg[section] and {k: v for k, v in cfg.items() if k != section} == \
+            {k: v for k, v in ref.items() if k != section}, name
+    assert [j.name for j in jobs() if j.group == "fs2why"] == [f"pix84_level3_fs2_{v[0]}" for v in variants]
     write = partial(_write_scores, tmp_path)
     write("pix84_level3_fs2", 0, [float(i) for i in range(10)], 0.82)
     write("pix84_level3_fs2_g0995", 1, [10.0 - i for i in range(10)], 0.50)
