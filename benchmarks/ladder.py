@@ -66,7 +66,9 @@ from ladder_long import (  # noqa: E402
     fs2_long_table,
     fs2_why_table,
     level4_fs2_table,
+    level4_run_on_table,
     long_table,
+    wide_fs2_table,
 )
 
 
@@ -271,9 +273,12 @@ def collect(out: Path, images: Path) -> str:
             "## Level 4 at frame skip 2 for the preset's game time", *fs2_long_table(out, base, "level4"), "",
             "## Goal cue, paired, at frame skip 2, 200k agent steps (level 4, pixels, 50 episodes)",
             *paired_cue_table(out, job="pix84_level4_fs2_long"), "",
+            "## Level 4's preset run on to 320k agent steps", *level4_run_on_table(out, base), "",
             "## Levels 5 and the 2x arena with level 3's recipe",
             *recipe_table(out, base, "level5", WIDE_RECIPES["level5"]), "",
             *recipe_table(out, base, "arena2x", WIDE_RECIPES["arena2x"]), "",
+            "## The 2x arena with level 2's preset (frame skip 2, the aux loss), the same game time",
+            *wide_fs2_table(out, base, "arena2x"), "",
             "## Why level 5 is not learned: one of its three changes taken back (state vector)",
             *level5_diag_table(out, base), "",
             "## Reward: potential shaping vs the sparse game score", *reward_table(out, base), "",

@@ -6,7 +6,9 @@ past its budget, or at a finer control rate for the same game time, beside its o
   evaluations put at the same game time (agent steps x frame skip / 4);
 * ``fs2_long_table``: the level-3 or level-4 preset at frame skip 2 for 100k and 200k agent steps;
 * ``level4_fs2_table``: level 4's preset at frame skip 4 and 2 for 100k agent steps;
-* ``fs2_why_table``: level 3's 100k run at frame skip 2 with one of frame skip 4's settings put back.
+* ``fs2_why_table``: level 3's 100k run at frame skip 2 with one of frame skip 4's settings put back;
+* ``level4_run_on_table``: level 4's preset to 320k agent steps beside its 200k runs;
+* ``wide_fs2_table``: the arena with level 3's recipe at frame skip 4 and level 2's preset at 2.
 
 Each is a ``runs_table``: jobs' seeds as rows, evaluations at marks, a late mean, random / expert.
 """
@@ -116,10 +118,29 @@ def level4_fs2_table(out: Path, base: dict[str, Any]) -> list[str]:
 
 def fs2_why_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 3 at frame skip 2, 100k agent steps, beside its runs with one setting as frame skip 4 has
-    it (group ``fs2why``: epsilon's schedule in agent steps, the discount's horizon in frames), each
-    run's mean of its evaluations from 60k on."""
+    it (group ``fs2why``: epsilon's schedule in agent steps; in frames, the discount's horizon, the
+    stack's span, the n-step return's and the target's interval), each run's mean from 60k on."""
     named = {j.name: j for j in jobs()}
     variants = tuple((j.name, f"{j.extra['what']}: `{j.extra['change']}`", 0) for j in named.values() if j.group == "fs2why")
     return runs_table(out, base, "level 3, pixels, frame skip 2, 100k agent steps", (
         ("pix84_level3_fs2", "frame skip 2, epsilon over 80k (pix84_level3_fs2)", 0), *variants),
         (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level3_fs2", AT_FS2),))
+
+
+def level4_run_on_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 4's preset (frame skip 2) run on to 320k agent steps, epsilon over the same 80k (its
+    first 200k steps are the 200k run's), beside the preset's 200k runs; the mean from 280k on."""
+    return runs_table(out, base, "level 4, pixels, the preset, agent steps", (
+        ("pix84_level4_fs2_long", "200k agent steps (the preset)", 0),
+        ("pix84_level4_fs2_320k", "320k agent steps: `total_steps=320000 agent.exploration_fraction=0.25`", 0)),
+        (100_000, 160_000, 200_000, 240_000, 280_000, 320_000), 280_000, (("level4_fs2", AT_FS2),))
+
+
+def wide_fs2_table(out: Path, base: dict[str, Any], row: str) -> list[str]:
+    """Level 5 or the arena with level 3's recipe at frame skip 4 (100k agent steps) and with level 2's
+    preset at frame skip 2 (200k agent steps: the same game time), every evaluation at the same game
+    time, each run's mean from 60k (x 4 frames) on; random and the expert at each control rate."""
+    return runs_table(out, base, f"{row}, pixels, game time in steps of 4 frames", (
+        (f"pix84_{row}_b128shift", "level 3's recipe at frame skip 4 (100k agent steps)", 4),
+        (f"pix84_{row}_fs2aux", "level 2's preset: frame skip 2 (200k agent steps), the aux loss", 2)),
+        (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, ((row, BASE), (f"{row}_fs2", AT_FS2)))

@@ -532,6 +532,44 @@ def test_the_frame_skip_2_table_sets_the_200k_run_under_the_100k_run_in_agent_st
     assert lines[5].startswith("| random / at frame skip 2 | | -4.9 / 22.2 |") and len(lines) == 6
 
 
+def test_the_run_on_table_sets_the_320k_run_under_the_200k_runs_with_its_mean_from_280k(tmp_path):
+    """benchmarks/ladder_long.level4_run_on_table: agent steps as logged, the 200k run's cells past
+    200k empty and its mean from 280k blank; the 320k run's mean over its evaluations 280k-320k."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_long import level4_run_on_table
+
+    write = partial(_write_scores, tmp_path)
+    write("pix84_level4_fs2_long", 2, [float(i) for i in range(20)], 0.57)
+    write("pix84_level4_fs2_320k", 0, [float(i) for i in range(32)], 0.66)
+    lines = level4_run_on_table(tmp_path, {"level4_fs2": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.9}}})
+    assert lines[0].endswith("| best (step) | good caught, last | mean at 280k-320k |")
+    assert lines[2] == "| 200k agent steps (the preset) | 2 | 9.0 | 15.0 | 19.0 |  |  |  | 19.0 (200k) | 57% |  |"
+    assert lines[3] == ("| 320k agent steps: `total_steps=320000 agent.exploration_fraction=0.25` | 0 | 9.0 | 15.0 | 19.0 "
+                        "| 23.0 | 27.0 | 31.0 | 31.0 (320k) | 66% | 29.0 |")
+    assert lines[4].startswith("| random / at frame skip 2 | | -5.4 / 23.9 |") and len(lines) == 5
+
+
+def test_the_wide_fs2_table_puts_the_arena_at_frame_skip_2_at_the_same_game_time(tmp_path):
+    """benchmarks/ladder_long.wide_fs2_table: the arena's frame-skip-2 run (200k agent steps) in the
+    columns of half its agent steps, beside level 3's recipe at frame skip 4; baselines at each rate."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_long import wide_fs2_table
+
+    write = partial(_write_scores, tmp_path)
+    write("pix84_arena2x_b128shift", 0, [-4.0 + 0.1 * i for i in range(10)], 0.29)
+    write("pix84_arena2x_fs2aux", 0, [-4.0 + 0.5 * i for i in range(20)], 0.60)
+    write("pix84_level5_fs2aux", 0, [9.0] * 20, 0.9)  # another row's run: not in the arena's table
+    base = {"arena2x": {"random": {"return_mean": -4.0}, "expert": {"return_mean": 3.2}},
+            "arena2x_fs2": {"random": {"return_mean": -4.1}, "expert": {"return_mean": 3.5}}}
+    lines = wide_fs2_table(tmp_path, base, "arena2x")
+    assert lines[2] == ("| level 3's recipe at frame skip 4 (100k agent steps) | 0 | -3.9 | -3.7 | -3.5 | -3.3 | -3.1 "
+                        "| -3.1 (100k) | 29% | -3.3 |")
+    assert lines[3] == ("| level 2's preset: frame skip 2 (200k agent steps), the aux loss | 0 | -2.5 | -0.5 | 1.5 | 3.5 "
+                        "| 5.5 | 5.5 (100k) | 60% | 3.5 |")
+    assert lines[4].startswith("| random / scripted expert | | -4.0 / 3.2 |")
+    assert lines[5].startswith("| random / at frame skip 2 | | -4.1 / 3.5 |") and len(lines) == 6
+
+
 def test_the_paired_cue_table_plays_random_and_the_expert_at_the_jobs_frame_skip(tmp_path):
     """benchmarks/ladder_cue.paired_cue_table on the frame-skip-2 level-4 job: its random row is the
     random agent at frame skip 2 on the same seeds, cached apart from frame skip 4's."""
