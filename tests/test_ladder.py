@@ -801,8 +801,8 @@ def test_one_baseline_key_per_level_and_frame_skip():
 
 
 def test_the_baselines_cover_each_row_at_frame_skip_4_and_2(tmp_path, monkeypatch):
-    """benchmarks/ladder.baselines: a row whose jobs decide every 2 frames gets its random/expert at
-    frame skip 2 and at 4 (level 3's older tables read the latter), each played at that rate."""
+    """benchmarks/ladder.baselines: a row with a job that decides every 2 frames gets its random/expert
+    at frame skip 2 and at 4 (level 3's older tables read the latter), each played at that rate."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import ladder
     from ladder_jobs import use_record
@@ -816,7 +816,8 @@ def test_the_baselines_cover_each_row_at_frame_skip_4_and_2(tmp_path, monkeypatc
     base = ladder.baselines(tmp_path)
     assert base["level3_fs2"]["expert"]["return_mean"] == 2.0 and base["level3"]["expert"]["return_mean"] == 4.0
     assert base["level4_fs2"]["random"]["return_mean"] == 2.0 and base["level4"]["random"]["return_mean"] == 4.0
-    assert played.count(("expert", 2)) == 3  # levels 2, 3 and 4 at frame skip 2, once each
+    assert base["arena2x_fs2"]["expert"]["return_mean"] == 2.0 and base["arena2x"]["expert"]["return_mean"] == 4.0
+    assert played.count(("expert", 2)) == 4  # levels 2, 3, 4 and the arena at frame skip 2, once each
     assert json.loads((tmp_path / "baselines.json").read_text()).keys() == base.keys()
 
 
