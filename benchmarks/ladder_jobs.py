@@ -315,12 +315,13 @@ def jobs() -> list[Job]:
     out.append(Job("pix84x168_arena2x_b128shift", "drq_wide", "arena2x",
                    (*ARENA2X, *RECIPE3, *wide), seeds=(0, 1, 2),
                    note="pixels 84x168 (square pixels), DrQ's pairing"))
-    # the arena (level 2's orbs, 2x wide) with level 2's preset: frame skip 2 for 200k agent steps,
-    # DrQ's pairing and the aux loss, against level 3's recipe at frame skip 4 above
-    out.append(Job("pix84_arena2x_fs2aux", "drq_wide", "arena2x",
-                   (*ARENA2X, *(o for o in RECIPE3 if not o.startswith("total_steps=")), "total_steps=200000",
-                    "agent.aux_state_weight=1.0", "preprocess.frame_skip=2"),
-                   seeds=(0, 1, 2), note="pixels 84x84, level 2's preset: frame skip 2, DrQ's pairing, the aux loss"))
+    # level 5 and the arena (level 2's orbs, 2x wide) with the presets of levels 2 and 4: frame skip 2
+    # for 200k agent steps (the game time of the runs above), DrQ's pairing and the aux loss
+    for row, base in (("level5", ["experiment=level5"]), ("arena2x", ARENA2X)):
+        out.append(Job(f"pix84_{row}_fs2aux", "drq_wide", row,
+                       (*base, *(o for o in RECIPE3 if not o.startswith("total_steps=")), "total_steps=200000",
+                        "agent.aux_state_weight=1.0", "preprocess.frame_skip=2"),
+                       seeds=(0, 1, 2), note="pixels 84x84, frame skip 2, DrQ's pairing, the aux loss"))
     # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
     # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
     for row in ("level3", "level4", "level5", "arena2x"):

@@ -8,7 +8,8 @@ past its budget, or at a finer control rate for the same game time, beside its o
 * ``level4_fs2_table``: level 4's preset at frame skip 4 and 2 for 100k agent steps;
 * ``fs2_why_table``: level 3's 100k run at frame skip 2 with one of frame skip 4's settings put back;
 * ``level4_run_on_table``: level 4's preset to 320k agent steps beside its 200k runs;
-* ``wide_fs2_table``: the arena with level 3's recipe at frame skip 4 and level 2's preset at 2.
+* ``wide_fs2_table``: level 5 or the arena with level 3's recipe at frame skip 4 and level 2's and
+  level 4's presets' at 2.
 
 Each is a ``runs_table``: jobs' seeds as rows, evaluations at marks, a late mean, random / expert.
 """
@@ -137,10 +138,11 @@ def level4_run_on_table(out: Path, base: dict[str, Any]) -> list[str]:
 
 
 def wide_fs2_table(out: Path, base: dict[str, Any], row: str) -> list[str]:
-    """Level 5 or the arena with level 3's recipe at frame skip 4 (100k agent steps) and with level 2's
-    preset at frame skip 2 (200k agent steps: the same game time), every evaluation at the same game
-    time, each run's mean from 60k (x 4 frames) on; random and the expert at each control rate."""
+    """Level 5 or the arena with level 3's recipe at frame skip 4 (100k agent steps) and with the recipe
+    of the presets of levels 2 and 4 (frame skip 2, 200k agent steps: the same game time; the aux
+    loss), every evaluation at the same game time, each run's mean from 60k (x 4 frames) on; random
+    and the expert at each control rate."""
     return runs_table(out, base, f"{row}, pixels, game time in steps of 4 frames", (
         (f"pix84_{row}_b128shift", "level 3's recipe at frame skip 4 (100k agent steps)", 4),
-        (f"pix84_{row}_fs2aux", "level 2's preset: frame skip 2 (200k agent steps), the aux loss", 2)),
+        (f"pix84_{row}_fs2aux", "frame skip 2 (200k agent steps) and the aux loss (level 2's and 4's presets)", 2)),
         (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, ((row, BASE), (f"{row}_fs2", AT_FS2)))

@@ -259,7 +259,7 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     want_short4["total_steps"], want_short4["agent"]["exploration_fraction"] = 320_000, 0.25
     want_short4["checkpoint"]["save_replay"] = True
     assert run_on4 == want_short4 and int(0.25 * 320_000) == int(now4.agent.exploration_fraction * now4.total_steps) == 80_000
-    # the arena with level 2's preset: only the arena's width and its orbs differ
+    # the arena with level 2's preset: only the arena's width and its orbs differ (level 5's twin: the same recipe)
     arena = OmegaConf.to_container(cfg("pix84_arena2x_fs2aux"), resolve=True)
     level2 = OmegaConf.to_container(now2, resolve=True)
     for c in (arena, level2):
@@ -267,6 +267,9 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert (arena["env"]["kwargs"]["level"].pop("arena_scale"), arena["env"]["kwargs"]["level"].pop("max_orbs")) == (2.0, 5)
     assert (level2["env"]["kwargs"]["level"].pop("arena_scale"), level2["env"]["kwargs"]["level"].pop("max_orbs")) == (1.0, 3)
     assert arena == level2
+    level5 = OmegaConf.to_container(cfg("pix84_level5_fs2aux"), resolve=True)
+    assert level5["env"]["kwargs"]["level"]["base"] == 5 and level5["total_steps"] == arena["total_steps"] == 200_000
+    assert (level5["agent"], level5["preprocess"], level5["reward"]) == (arena["agent"], arena["preprocess"], arena["reward"])
     for name in ("pix84_level4_b128shift", "pix84_level4_b128shift_nocue", "pix84_level4_aux1_nocue", "pix_level4"):
         assert cfg(name).preprocess.frame_skip == 4, name
     # its twin: only the band differs (the state the aux head predicts then hides the goal as well)
@@ -564,7 +567,7 @@ def test_the_wide_fs2_table_puts_the_arena_at_frame_skip_2_at_the_same_game_time
     lines = wide_fs2_table(tmp_path, base, "arena2x")
     assert lines[2] == ("| level 3's recipe at frame skip 4 (100k agent steps) | 0 | -3.9 | -3.7 | -3.5 | -3.3 | -3.1 "
                         "| -3.1 (100k) | 29% | -3.3 |")
-    assert lines[3] == ("| level 2's preset: frame skip 2 (200k agent steps), the aux loss | 0 | -2.5 | -0.5 | 1.5 | 3.5 "
+    assert lines[3] == ("| frame skip 2 (200k agent steps) and the aux loss (level 2's and 4's presets) | 0 | -2.5 | -0.5 | 1.5 | 3.5 "
                         "| 5.5 | 5.5 (100k) | 60% | 3.5 |")
     assert lines[4].startswith("| random / scripted expert | | -4.0 / 3.2 |")
     assert lines[5].startswith("| random / at frame skip 2 | | -4.1 / 3.5 |") and len(lines) == 6
@@ -817,7 +820,8 @@ def test_the_baselines_cover_each_row_at_frame_skip_4_and_2(tmp_path, monkeypatc
     assert base["level3_fs2"]["expert"]["return_mean"] == 2.0 and base["level3"]["expert"]["return_mean"] == 4.0
     assert base["level4_fs2"]["random"]["return_mean"] == 2.0 and base["level4"]["random"]["return_mean"] == 4.0
     assert base["arena2x_fs2"]["expert"]["return_mean"] == 2.0 and base["arena2x"]["expert"]["return_mean"] == 4.0
-    assert played.count(("expert", 2)) == 4  # levels 2, 3, 4 and the arena at frame skip 2, once each
+    assert base["level5_fs2"]["random"]["return_mean"] == 2.0
+    assert played.count(("expert", 2)) == 5  # levels 2-5 and the arena at frame skip 2, once each
     assert json.loads((tmp_path / "baselines.json").read_text()).keys() == base.keys()
 
 
