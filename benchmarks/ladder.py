@@ -68,6 +68,7 @@ from ladder_long import (  # noqa: E402
     level4_fs2_table,
     level4_run_on_table,
     long_table,
+    state_long_table,
     wide_fs2_table,
 )
 
@@ -279,6 +280,8 @@ def collect(out: Path, images: Path) -> str:
             *recipe_table(out, base, "arena2x", WIDE_RECIPES["arena2x"]), "",
             "## Levels 5 and the 2x arena at frame skip 2 with the aux loss, the same game time",
             *wide_fs2_table(out, base, "level5"), "", *wide_fs2_table(out, base, "arena2x"), "",
+            "## Levels 4 and 5 from the state vector to 300k steps", *state_long_table(out, base, "level4"), "",
+            *state_long_table(out, base, "level5"), "",
             "## Why level 5 is not learned: one of its three changes taken back (state vector)",
             *level5_diag_table(out, base), "",
             "## Reward: potential shaping vs the sparse game score", *reward_table(out, base), "",

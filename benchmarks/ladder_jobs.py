@@ -329,6 +329,12 @@ def jobs() -> list[Job]:
         out.append(Job(f"state2_{row}", "state2", row, (*base, *STATE, "total_steps=60000", "agent.learning_starts=1000",
                                                          "eval.every_steps=10000", "reward=sparse", "agent.train_freq=2"),
                        seeds=(0, 1, 2), note="state vector, train_freq 2, sparse, 60k"))
+    # is it the budget? state2's levels 4 and 5 run on to 300k steps, epsilon over the same first 6k
+    # (0.02 of 300k), so that their first 60k steps are state2's runs step for step
+    for row in ("level4", "level5"):
+        state2 = next(j for j in out if j.name == f"state2_{row}").overrides
+        out.append(Job(f"state2long_{row}", "state2long", row, (*state2, "total_steps=300000", "agent.exploration_fraction=0.02"),
+                       seeds=(0, 1, 2), note="state vector, train_freq 2, sparse, 300k"))
     # why level 5 is not learned even from the state vector: level 5 is level 4 plus pegs, a 1.5x
     # wider arena and 4 orbs every 10 steps; state2's agent with one of the three taken back each
     state5 = next(j for j in out if j.name == "state2_level5").overrides

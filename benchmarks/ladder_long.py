@@ -8,6 +8,7 @@ past its budget, or at a finer control rate for the same game time, beside its o
 * ``level4_fs2_table``: level 4's preset at frame skip 4 and 2 for 100k agent steps;
 * ``fs2_why_table``: level 3's 100k run at frame skip 2 with one of frame skip 4's settings put back;
 * ``level4_run_on_table``: level 4's preset to 320k agent steps beside its 200k runs;
+* ``state_long_table``: the state vector's levels 4 and 5 to 300k steps beside their 60k runs;
 * ``wide_fs2_table``: level 5 or the arena with level 3's recipe at frame skip 4 and level 2's and
   level 4's presets' at 2.
 
@@ -146,3 +147,13 @@ def wide_fs2_table(out: Path, base: dict[str, Any], row: str) -> list[str]:
         (f"pix84_{row}_b128shift", "level 3's recipe at frame skip 4 (100k agent steps)", 4),
         (f"pix84_{row}_fs2aux", "frame skip 2 (200k agent steps) and the aux loss (level 2's and 4's presets)", 2)),
         (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, ((row, BASE), (f"{row}_fs2", AT_FS2)))
+
+
+def state_long_table(out: Path, base: dict[str, Any], row: str) -> list[str]:
+    """Level 4 or 5 from the state vector (twice the replay ratio, the game score) for 60k steps and
+    run on to 300k (epsilon over the same first 6k: its first 60k steps are the 60k run's), each
+    run's mean from 250k on."""
+    return runs_table(out, base, f"{row}, state vector, train_freq 2", (
+        (f"state2_{row}", "60k steps", 0),
+        (f"state2long_{row}", "300k steps: `total_steps=300000 agent.exploration_fraction=0.02`", 0)),
+        (20_000, 60_000, 100_000, 150_000, 200_000, 250_000, 300_000), 250_000, ((row, BASE),))

@@ -267,6 +267,11 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert (arena["env"]["kwargs"]["level"].pop("arena_scale"), arena["env"]["kwargs"]["level"].pop("max_orbs")) == (2.0, 5)
     assert (level2["env"]["kwargs"]["level"].pop("arena_scale"), level2["env"]["kwargs"]["level"].pop("max_orbs")) == (1.0, 3)
     assert arena == level2
+    for row in ("level4", "level5"):  # state2's runs on to 300k: epsilon over the same first 6k steps
+        long_s, short_s = (OmegaConf.to_container(cfg(f"{n}_{row}"), resolve=True) for n in ("state2long", "state2"))
+        assert (long_s.pop("total_steps"), short_s.pop("total_steps")) == (300_000, 60_000)
+        assert (long_s["agent"].pop("exploration_fraction"), short_s["agent"].pop("exploration_fraction")) == (0.02, 0.1)
+        assert long_s == short_s and int(0.02 * 300_000) == int(0.1 * 60_000)
     level5 = OmegaConf.to_container(cfg("pix84_level5_fs2aux"), resolve=True)
     assert level5["env"]["kwargs"]["level"]["base"] == 5 and level5["total_steps"] == arena["total_steps"] == 200_000
     assert (level5["agent"], level5["preprocess"], level5["reward"]) == (arena["agent"], arena["preprocess"], arena["reward"])
@@ -550,6 +555,22 @@ def test_the_run_on_table_sets_the_320k_run_under_the_200k_runs_with_its_mean_fr
     assert lines[3] == ("| 320k agent steps: `total_steps=320000 agent.exploration_fraction=0.25` | 0 | 9.0 | 15.0 | 19.0 "
                         "| 23.0 | 27.0 | 31.0 | 31.0 (320k) | 66% | 29.0 |")
     assert lines[4].startswith("| random / at frame skip 2 | | -5.4 / 23.9 |") and len(lines) == 5
+
+
+def test_the_state_long_table_sets_the_300k_run_under_the_60k_run(tmp_path):
+    """benchmarks/ladder_long.state_long_table: the 60k run's cells past 60k empty, the 300k run's
+    mean over its evaluations from 250k on; random / expert of the row at frame skip 4."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_long import state_long_table
+
+    write = partial(_write_scores, tmp_path)
+    write("state2_level4", 1, [float(i) for i in range(6)], 0.70)
+    write("state2long_level4", 1, [float(i) for i in range(30)], 0.90)
+    lines = state_long_table(tmp_path, {"level4": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.6}}}, "level4")
+    assert lines[2] == "| 60k steps | 1 | 1.0 | 5.0 |  |  |  |  |  | 5.0 (60k) | 70% |  |"
+    assert lines[3] == ("| 300k steps: `total_steps=300000 agent.exploration_fraction=0.02` | 1 | 1.0 | 5.0 | 9.0 | 14.0 "
+                        "| 19.0 | 24.0 | 29.0 | 29.0 (300k) | 90% | 26.5 |")
+    assert lines[4].startswith("| random / scripted expert | | -5.4 / 23.6 |") and len(lines) == 5
 
 
 def test_the_wide_fs2_table_puts_the_arena_at_frame_skip_2_at_the_same_game_time(tmp_path):
