@@ -335,6 +335,12 @@ def jobs() -> list[Job]:
         state2 = next(j for j in out if j.name == f"state2_{row}").overrides
         out.append(Job(f"state2long_{row}", "state2long", row, (*state2, "total_steps=300000", "agent.exploration_fraction=0.02"),
                        seeds=(0, 1, 2), note="state vector, train_freq 2, sparse, 300k"))
+    # level 4 from the state vector at frame skip 2 (what lifted levels 2-4 from pixels): 300k agent
+    # steps, epsilon over the same frames (12k agent steps)
+    long4 = next(j for j in out if j.name == "state2long_level4").overrides
+    out.append(Job("state2long_level4_fs2", "state2long", "level4",
+                   (*long4, "preprocess.frame_skip=2", "agent.exploration_fraction=0.04"), seeds=(0, 1, 2),
+                   note="state vector, train_freq 2, sparse, 300k agent steps at frame skip 2"))
     # why level 5 is not learned even from the state vector: level 5 is level 4 plus pegs, a 1.5x
     # wider arena and 4 orbs every 10 steps; state2's agent with one of the three taken back each
     state5 = next(j for j in out if j.name == "state2_level5").overrides

@@ -151,9 +151,12 @@ def wide_fs2_table(out: Path, base: dict[str, Any], row: str) -> list[str]:
 
 def state_long_table(out: Path, base: dict[str, Any], row: str) -> list[str]:
     """Level 4 or 5 from the state vector (twice the replay ratio, the game score) for 60k steps and
-    run on to 300k (epsilon over the same first 6k: its first 60k steps are the 60k run's), each
-    run's mean from 250k on."""
-    return runs_table(out, base, f"{row}, state vector, train_freq 2", (
+    run on to 300k (epsilon over the same first 6k: its first 60k steps are the 60k run's), and level
+    4 at frame skip 2 for 300k agent steps; each run's mean from 250k on."""
+    fs2 = ((f"state2long_{row}_fs2", "300k agent steps at frame skip 2: `preprocess.frame_skip=2 "
+                                     "agent.exploration_fraction=0.04`", 0),) if row == "level4" else ()
+    return runs_table(out, base, f"{row}, state vector, train_freq 2, agent steps", (
         (f"state2_{row}", "60k steps", 0),
-        (f"state2long_{row}", "300k steps: `total_steps=300000 agent.exploration_fraction=0.02`", 0)),
-        (20_000, 60_000, 100_000, 150_000, 200_000, 250_000, 300_000), 250_000, ((row, BASE),))
+        (f"state2long_{row}", "300k steps: `total_steps=300000 agent.exploration_fraction=0.02`", 0), *fs2),
+        (20_000, 60_000, 100_000, 150_000, 200_000, 250_000, 300_000), 250_000,
+        ((row, BASE), *(((f"{row}_fs2", AT_FS2),) if fs2 else ())))

@@ -272,6 +272,11 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
         assert (long_s.pop("total_steps"), short_s.pop("total_steps")) == (300_000, 60_000)
         assert (long_s["agent"].pop("exploration_fraction"), short_s["agent"].pop("exploration_fraction")) == (0.02, 0.1)
         assert long_s == short_s and int(0.02 * 300_000) == int(0.1 * 60_000)
+    fs2_s = OmegaConf.to_container(cfg("state2long_level4_fs2"), resolve=True)  # epsilon over the same 24k frames
+    long4 = OmegaConf.to_container(cfg("state2long_level4"), resolve=True)
+    assert (fs2_s["preprocess"].pop("frame_skip"), long4["preprocess"].pop("frame_skip")) == (2, 4)
+    assert (fs2_s["agent"].pop("exploration_fraction"), long4["agent"].pop("exploration_fraction")) == (0.04, 0.02)
+    assert fs2_s == long4
     level5 = OmegaConf.to_container(cfg("pix84_level5_fs2aux"), resolve=True)
     assert level5["env"]["kwargs"]["level"]["base"] == 5 and level5["total_steps"] == arena["total_steps"] == 200_000
     assert (level5["agent"], level5["preprocess"], level5["reward"]) == (arena["agent"], arena["preprocess"], arena["reward"])
@@ -566,11 +571,19 @@ def test_the_state_long_table_sets_the_300k_run_under_the_60k_run(tmp_path):
     write = partial(_write_scores, tmp_path)
     write("state2_level4", 1, [float(i) for i in range(6)], 0.70)
     write("state2long_level4", 1, [float(i) for i in range(30)], 0.90)
-    lines = state_long_table(tmp_path, {"level4": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.6}}}, "level4")
+    write("state2long_level4_fs2", 0, [2.0] * 30, 0.80)
+    base = {"level4": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.6}},
+            "level4_fs2": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.9}}}
+    lines = state_long_table(tmp_path, base, "level4")
     assert lines[2] == "| 60k steps | 1 | 1.0 | 5.0 |  |  |  |  |  | 5.0 (60k) | 70% |  |"
     assert lines[3] == ("| 300k steps: `total_steps=300000 agent.exploration_fraction=0.02` | 1 | 1.0 | 5.0 | 9.0 | 14.0 "
                         "| 19.0 | 24.0 | 29.0 | 29.0 (300k) | 90% | 26.5 |")
-    assert lines[4].startswith("| random / scripted expert | | -5.4 / 23.6 |") and len(lines) == 5
+    assert lines[4].startswith("| 300k agent steps at frame skip 2: ") and lines[4].endswith("| 0 | 2.0 | 2.0 | 2.0 | 2.0 "
+                                                                                              "| 2.0 | 2.0 | 2.0 | 2.0 (10k) | 80% | 2.0 |")
+    assert lines[5].startswith("| random / scripted expert | | -5.4 / 23.6 |")
+    assert lines[6].startswith("| random / at frame skip 2 | | -5.4 / 23.9 |") and len(lines) == 7
+    level5 = state_long_table(tmp_path, {"level5": {"random": {"return_mean": -4.7}, "expert": {"return_mean": 5.8}}}, "level5")
+    assert len(level5) == 3 and level5[2].startswith("| random / scripted expert | | -4.7 / 5.8 |")  # no runs, no fs2 row
 
 
 def test_the_wide_fs2_table_puts_the_arena_at_frame_skip_2_at_the_same_game_time(tmp_path):
