@@ -132,8 +132,10 @@ def baseline_key(job: Job) -> str:
 
 
 def ladder_table(out: Path, base: dict[str, Any], group: str, also: dict[str, str] | None = None) -> list[str]:
-    """One row per level of ``group``'s runs (``also``: {row: job name} for rows run under another name)."""
-    named = {j.name: j for j in jobs()}
+    """One row per level of ``group``'s runs (``also``: {row: job name} for rows run under another name);
+    under the table, for a level whose goal flips (the expert there reads the clock, which no
+    observation shows), the score against the expert that follows only the goal shown now."""
+    named, notes = {j.name: j for j in jobs()}, []
     by_row = {j.row: j for j in jobs() if j.group == group} | {row: named[n] for row, n in (also or {}).items()}
     lines = ["| level | n | DQN game score | good caught | bad caught / ep. | env steps | wall-clock "
              "| random | expert | DQN / expert | (DQN - random) / (expert - random) |",
@@ -151,7 +153,12 @@ def ladder_table(out: Path, base: dict[str, Any], group: str, also: dict[str, st
             f"| {cell([r['wall_seconds'] / 60 for r in runs], '{:.1f} min')} "
             f"| {rnd if rnd is None else f'{rnd:.1f}'} | {exp if exp is None else f'{exp:.1f}'} "
             f"| {cell(frac, '{:.2f}')} | {cell(norm, '{:.2f}')} |")
-    return lines
+        cue = b.get("expert_cue", {}).get("return_mean")
+        if scores and cue is not None and exp is not None and rnd is not None and abs(cue - exp) > 0.05:
+            notes.append(f"*{row}*: the expert that follows only the goal the band shows now (`expert_cue`; the "
+                         f"expert also foresees the flips from the clock) scores {cue:.1f}; (DQN - random) / "
+                         f"(expert_cue - random) = {cell([(s - rnd) / (cue - rnd) for s in scores], '{:.2f}')}.")
+    return [*lines, *(["", *notes] if notes else [])]
 
 
 def curriculum_table(out: Path) -> list[str]:

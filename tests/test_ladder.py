@@ -562,6 +562,28 @@ def test_the_run_on_table_sets_the_320k_run_under_the_200k_runs_with_its_mean_fr
     assert lines[4].startswith("| random / at frame skip 2 | | -5.4 / 23.9 |") and len(lines) == 5
 
 
+def test_the_ladder_table_scores_a_flipping_goal_against_the_band_only_expert_too(tmp_path):
+    """benchmarks/ladder.ladder_table: a row whose expert_cue differs from the expert (level 4: the
+    expert reads the clock) gets a line under the table with (DQN - random) / (expert_cue - random);
+    a row where both experts agree gets none."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import ladder
+    from ladder_jobs import use_record
+
+    use_record(None)
+    for name, score in (("pix84_level4_fs2_long", 0.6), ("pix84_level3_fs2_long", 20.2)):
+        (tmp_path / f"{name}_s0").mkdir()
+        (tmp_path / f"{name}_s0" / "eval.json").write_text(json.dumps(
+            {"history": [], "catch_rate": 0.5, "return_mean": score, "episodes": 10, "catches": 30, "misses": 20, "scores": [score] * 10,
+             "env_steps": 200_000, "wall_seconds": 600.0}))
+    base = {"level4_fs2": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.9}, "expert_cue": {"return_mean": 14.4}},
+            "level3_fs2": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 22.2}, "expert_cue": {"return_mean": 22.2}}}
+    lines = ladder.ladder_table(tmp_path, base, "pixels")
+    assert lines[-2] == "" and lines[-1].startswith("*level4*: the expert that follows only the goal the band shows now")
+    assert lines[-1].endswith("scores 14.4; (DQN - random) / (expert_cue - random) = 0.30.")  # (0.6 + 5.4) / 19.8
+    assert sum("*level" in line for line in lines) == 1 and any(line.startswith("| level3 | 1 | 20.2 |") for line in lines)
+
+
 def test_the_state_long_table_sets_the_300k_run_under_the_60k_run(tmp_path):
     """benchmarks/ladder_long.state_long_table: the 60k run's cells past 60k empty, the 300k run's
     mean over its evaluations from 250k on; random / expert of the row at frame skip 4."""
