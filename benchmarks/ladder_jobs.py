@@ -42,6 +42,13 @@ STATE = ["env.kwargs.obs_type=state", "model=mlp", "preprocess=none", "preproces
 # jobs on levels 2 and 4 run before their presets took the auxiliary state loss (2026-12-24) pin it off
 NO_AUX = "agent.aux_state_weight=0.0"
 ARENA2X = ["experiment=arena2x"]
+# the arena's preset before it took level 2's preset (2026-12-25): 64x64, reward=potential, 40k steps at
+# frame skip 4, epsilon over the first 10%, batches of 32 without shifts or the aux loss; every arena job
+# that does not set one of these runs with it (_pin_arena), so its overrides still compose to what ran
+ARENA2X_BEFORE = (("preprocess=", "preprocess=gray64_stack4"), ("reward=", "reward=potential"),
+                  ("total_steps=", "total_steps=40000"), ("preprocess.frame_skip=", "preprocess.frame_skip=4"),
+                  ("agent.exploration_fraction=", "agent.exploration_fraction=0.1"), ("agent.batch_size=", "agent.batch_size=32"),
+                  ("agent.augment=", "agent.augment=null"), ("agent.aux_state_weight=", "agent.aux_state_weight=0.0"))
 LEVEL5 = "kwargs.level={base: 5}"  # evaluate.py env_set: a curriculum checkpoint on level 5
 
 
@@ -78,7 +85,8 @@ def jobs() -> list[Job]:
         steps = PIXEL_STEPS[row]
         budget = [f"total_steps={steps}"] if steps else []
         if row not in ("level2", "level3", "level4"):  # their pixel rows: the 84x84 presets' runs, below
-            group = "pix50k" if row == "level1" else "pixels"  # level 1's row: the main job's 100k, below
+            # level 1's row: the main job's 100k, below; the arena's: its preset's run at frame skip 2, below
+            group = {"level1": "pix50k", "arena2x": "pix64"}.get(row, "pixels")
             out.append(Job(f"pix_{row}", group, row, (*base, *budget), seeds=(0, 1, 2)))
         out.append(Job(f"state_{row}", "state", row, (*base, *STATE, *EPS_BEFORE, "reward=potential", "total_steps=20000",
                                                       "agent.learning_starts=1000", "eval.every_steps=10000"),
@@ -316,9 +324,10 @@ def jobs() -> list[Job]:
                    (*ARENA2X, *RECIPE3, *wide), seeds=(0, 1, 2),
                    note="pixels 84x168 (square pixels), DrQ's pairing"))
     # level 5 and the arena (level 2's orbs, 2x wide) with the presets of levels 2 and 4: frame skip 2
-    # for 200k agent steps (the game time of the runs above), DrQ's pairing and the aux loss
+    # for 200k agent steps (the game time of the runs above), DrQ's pairing and the aux loss; the
+    # arena's preset since 2026-12-25 (its pixel row)
     for row, base in (("level5", ["experiment=level5"]), ("arena2x", ARENA2X)):
-        out.append(Job(f"pix84_{row}_fs2aux", "drq_wide", row,
+        out.append(Job(f"pix84_{row}_fs2aux", "pixels" if row == "arena2x" else "drq_wide", row,
                        (*base, *(o for o in RECIPE3 if not o.startswith("total_steps=")), "total_steps=200000",
                         "agent.aux_state_weight=1.0", "preprocess.frame_skip=2"),
                        seeds=(0, 1, 2), note="pixels 84x84, frame skip 2, DrQ's pairing, the aux loss"))
@@ -350,7 +359,7 @@ def jobs() -> list[Job]:
                                 "level 4's orbs (3, every 12 steps)")):
         out.append(Job(f"diag5_{name}", "level5diag", "level5", (*state5, *change), seeds=(0, 1),
                        note=note, extra={"change": " ".join(change)}))
-    out = [_pin_fs4(_pin_aux(j)) for j in out]
+    out = [_pin_arena(_pin_fs4(_pin_aux(j))) for j in out]
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),
@@ -363,6 +372,15 @@ def _pin_aux(job: Job) -> Job:
     if not {"experiment=level2", "experiment=level4"} & set(job.overrides) or any(o.startswith("agent.aux_state_weight=") for o in job.overrides):
         return job
     return replace(job, overrides=(*job.overrides, NO_AUX))
+
+
+def _pin_arena(job: Job) -> Job:
+    """An arena job but the preset's own run (pix84_arena2x_fs2aux) runs with the arena's preset before
+    2026-12-25 (ARENA2X_BEFORE) in each setting it does not set itself."""
+    if "experiment=arena2x" not in job.overrides or job.name == "pix84_arena2x_fs2aux":
+        return job
+    pins = [pin for key, pin in ARENA2X_BEFORE if not any(o.startswith(key) for o in job.overrides)]
+    return replace(job, overrides=(*job.overrides, *pins))
 
 
 def _pin_fs4(job: Job) -> Job:

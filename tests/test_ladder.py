@@ -22,7 +22,7 @@ from orbcatch.envs.render import ORB_COLOURS
 
 ROOT = Path(__file__).resolve().parents[1]
 PRESETS = {"level2": 2, "level3": 3, "level4": 4, "level5": 5, "arena2x": 2}
-STEPS = {"level2": 200_000, "level3": 200_000, "level4": 200_000, "level5": 50_000, "arena2x": 40_000}
+STEPS = {"level2": 200_000, "level3": 200_000, "level4": 200_000, "level5": 50_000, "arena2x": 200_000}
 TINY = ["total_steps=200", "agent.learning_starts=100", "agent.buffer_size=500", "eval.every_steps=0",
         "eval.episodes=1", "eval.video=false", "checkpoint.every_steps=0", "torch_threads=1", "progress=false"]
 
@@ -46,15 +46,15 @@ def test_preset_composes_to_its_level_and_measured_budget(name):
     assert cfg.preset.name == name and cfg.preset.env == cfg.hydra.runtime.choices.env
     header = (ROOT / "conf/experiment" / f"{name}.yaml").read_text().split("defaults:")[0]
     assert "Measured" in header and "min" in header  # what it reaches and in how long
-    recipe84 = name in ("level2", "level3", "level4")  # measured sparse and 84x84, 3 seeds each (docs/ladder.md)
+    recipe84 = name != "level5"  # measured sparse and 84x84: 3 seeds each on levels 2-4, the arena's seed 0 (docs/ladder.md)
     assert dict(cfg.reward.terms) == ({} if recipe84 else {"potential": 1.0})
     assert cfg.hydra.runtime.choices.preprocess == ("gray84_stack4" if recipe84 else "gray64_stack4")
     assert cfg.agent.exploration_fraction == (0.4 if recipe84 else 0.1)
-    drq = name in ("level2", "level3", "level4")  # DrQ's pairing, 3 seeds ahead of batches of 32 without shifts (docs/ladder.md)
+    drq = name != "level5"  # DrQ's pairing, 3 seeds ahead of batches of 32 without shifts (docs/ladder.md)
     assert (cfg.agent.batch_size, cfg.agent.augment) == ((128, "random_shift") if drq else (32, None))
-    aux = name in ("level2", "level4")  # the auxiliary state loss, 3 seeds ahead of DrQ alone (docs/ladder.md)
+    aux = name in ("level2", "level4", "arena2x")  # the auxiliary state loss, 3 seeds ahead of DrQ alone (docs/ladder.md)
     assert cfg.agent.aux_state_weight == (1.0 if aux else 0.0)
-    fs2 = name in ("level2", "level3", "level4")  # a decision every 2 frames, 200k agent steps: ahead of frame skip 4
+    fs2 = name != "level5"  # a decision every 2 frames, 200k agent steps: ahead of frame skip 4
     assert cfg.preprocess.frame_skip == (2 if fs2 else 4)
 
 
@@ -261,6 +261,7 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert run_on4 == want_short4 and int(0.25 * 320_000) == int(now4.agent.exploration_fraction * now4.total_steps) == 80_000
     # the arena with level 2's preset: only the arena's width and its orbs differ (level 5's twin: the same recipe)
     arena = OmegaConf.to_container(cfg("pix84_arena2x_fs2aux"), resolve=True)
+    arena_job = OmegaConf.to_container(cfg("pix84_arena2x_fs2aux"), resolve=True)
     level2 = OmegaConf.to_container(now2, resolve=True)
     for c in (arena, level2):
         c["preset"]["name"] = c["env"]["kwargs"]["level"]["name"] = None
@@ -277,6 +278,15 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert (fs2_s["preprocess"].pop("frame_skip"), long4["preprocess"].pop("frame_skip")) == (2, 4)
     assert (fs2_s["agent"].pop("exploration_fraction"), long4["agent"].pop("exploration_fraction")) == (0.04, 0.02)
     assert fs2_s == long4
+    # 2026-12-25: the arena's preset took level 2's; its runs before pin the 64x64 preset of 40k steps
+    assert arena_job == OmegaConf.to_container(compose_config(["experiment=arena2x", "seed=0"]), resolve=True)
+    old_arena = cfg("pix_arena2x")
+    assert (tuple(old_arena.preprocess.resize), dict(old_arena.reward.terms), old_arena.total_steps) == ((64, 64), {"potential": 1.0}, 40_000)
+    assert (old_arena.preprocess.frame_skip, old_arena.agent.exploration_fraction, old_arena.agent.batch_size,
+            old_arena.agent.augment, old_arena.agent.aux_state_weight) == (4, 0.1, 32, None, 0.0)
+    drq_arena = cfg("pix84_arena2x_b128shift")  # level 3's recipe at frame skip 4, without the aux loss
+    assert (drq_arena.preprocess.frame_skip, drq_arena.total_steps, drq_arena.agent.aux_state_weight) == (4, 100_000, 0.0)
+    assert cfg("state2_arena2x").agent.exploration_fraction == 0.1 and cfg("state_arena2x").total_steps == 20_000
     level5 = OmegaConf.to_container(cfg("pix84_level5_fs2aux"), resolve=True)
     assert level5["env"]["kwargs"]["level"]["base"] == 5 and level5["total_steps"] == arena["total_steps"] == 200_000
     assert (level5["agent"], level5["preprocess"], level5["reward"]) == (arena["agent"], arena["preprocess"], arena["reward"])
