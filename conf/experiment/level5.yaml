@@ -7,6 +7,8 @@
 # Why (docs/ladder.md, "Why level 5 is not learned"): even from the state vector it stays near
 # random; taking back one of pegs / width / orbs lifts it from 0.08 to 0.11-0.22 of the way to the
 # expert, level 4 (all three back) reaches 0.38: the difficulties add up, none blocks alone.
+# Run on to 300k steps the state vector leaves random after 150k (0.48 of the way to the expert at
+# 300k, one seed; docs/ladder.md, "Level 4's ceiling"): a pixel run needs far more than this budget.
 # Reproduce: python train.py experiment=level5 (add torch_threads=1 to match).
 defaults:
   - override /env: level5
