@@ -282,6 +282,8 @@ def collect(out: Path, images: Path) -> str:
             "## Goal cue, paired, at frame skip 2, 200k agent steps (level 4, pixels, 50 episodes)",
             *paired_cue_table(out, job="pix84_level4_fs2_long"), "",
             "## Level 4's preset run on to 320k agent steps", *level4_run_on_table(out, base), "",
+            "## Goal cue, paired, at frame skip 2, 320k agent steps (level 4, pixels, 50 episodes)",
+            *paired_cue_table(out, job="pix84_level4_fs2_320k"), "",
             "## Levels 5 and the 2x arena with level 3's recipe",
             *recipe_table(out, base, "level5", WIDE_RECIPES["level5"]), "",
             *recipe_table(out, base, "arena2x", WIDE_RECIPES["arena2x"]), "",
