@@ -375,9 +375,9 @@ def _pin_aux(job: Job) -> Job:
 
 
 def _pin_arena(job: Job) -> Job:
-    """An arena job but the preset's own run (pix84_arena2x_fs2aux) runs with the arena's preset before
-    2026-12-25 (ARENA2X_BEFORE) in each setting it does not set itself."""
-    if "experiment=arena2x" not in job.overrides or job.name == "pix84_arena2x_fs2aux":
+    """An arena job runs with the arena's preset before 2026-12-25 (ARENA2X_BEFORE) in each setting it
+    does not set itself (the preset's own run, pix84_arena2x_fs2aux, sets them all)."""
+    if "experiment=arena2x" not in job.overrides:
         return job
     pins = [pin for key, pin in ARENA2X_BEFORE if not any(o.startswith(key) for o in job.overrides)]
     return replace(job, overrides=(*job.overrides, *pins))
