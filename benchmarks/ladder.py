@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import subprocess
 import sys
 import time
@@ -83,8 +84,16 @@ def run(groups: list[str], out: Path, only: list[str] | None = None) -> None:
             raise SystemExit(f"error: unknown run name(s) {unknown}; allowed: {sorted(named)}")
         todo = [named[name] for name in only]
     for job, seed in todo:
-        if (job.run_dir(out, seed) / "eval.json").is_file():
+        run_dir, source = job.run_dir(out, seed), job.extra.get("resume_from")
+        done = load(run_dir / "eval.json")
+        if done is not None and (not source or done["env_steps"] >= job.total_steps):
             continue
+        if source and not run_dir.exists():  # a run resumed further: its own copy of the run it extends
+            origin = out / f"{source}_s{seed}"
+            if not (origin / "checkpoints" / "last.pt").is_file():
+                raise SystemExit(f"error: {job.name}_s{seed} resumes {origin}, which has no checkpoints/last.pt; "
+                                 f"run {source}_s{seed} first")
+            shutil.copytree(origin, run_dir)
         log = out / f"{job.name}_s{seed}.log"
         print(f"{time.strftime('%H:%M:%S')} running {job.name} seed {seed} (log {log})", flush=True)
         with open(log, "w") as fh:

@@ -66,7 +66,16 @@ class Job:
         return out / f"{self.name}_s{seed}"
 
     def command(self, out: Path, seed: int) -> list[str]:
+        if self.extra.get("resume_from"):  # its run dir is a copy of that run's (ladder.run makes it)
+            return ["train.py", f"resume={self.run_dir(out, seed)}", f"total_steps={self.total_steps}",
+                    *(o for o in COMMON if not o.startswith("agent."))]
         return ["train.py", *self.overrides, f"seed={seed}", *COMMON, f"run_dir={self.run_dir(out, seed)}"]
+
+    @property
+    def total_steps(self) -> int | None:
+        """The run's total_steps where its overrides set it (else the preset's)."""
+        steps = [int(o.split("=", 1)[1]) for o in self.overrides if o.startswith("total_steps=")]
+        return steps[-1] if steps else None
 
 
 def _level(n: int) -> list[str]:
@@ -294,6 +303,13 @@ def jobs() -> list[Job]:
                    ("experiment=level4", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
                     "total_steps=320000", "agent.exploration_fraction=0.25", "checkpoint.save_replay=true"), seeds=(0, 1, 2),
                    note="the level-4 preset at frame skip 2, run on to 320k agent steps"))
+    # and on to 480k: its 320k run's directory copied and resumed (resume=, total_steps=480000; epsilon
+    # reached its floor at 80k, so the longer schedule changes nothing), the same run step for step
+    long4 = next(j for j in out if j.name == "pix84_level4_fs2_320k")
+    out.append(Job("pix84_level4_fs2_480k", "long", "level4",
+                   (*(o for o in long4.overrides if not o.startswith("total_steps=")), "total_steps=480000"),
+                   seeds=(0,), note="the level-4 preset at frame skip 2, its 320k run resumed to 480k agent steps",
+                   extra={"resume_from": long4.name}))
     # level 2's earlier start on level 3 (the level-3 preset, epsilon over 20k of its 100k steps)
     out.append(Job("pix84_level3_eps20k", "aux", "level3", ("experiment=level3", "agent.exploration_fraction=0.2"),
                    seeds=(0, 1, 2), note="the level-3 preset with epsilon over the first 20k steps"))
@@ -331,6 +347,14 @@ def jobs() -> list[Job]:
                        (*base, *(o for o in RECIPE3 if not o.startswith("total_steps=")), "total_steps=200000",
                         "agent.aux_state_weight=1.0", "preprocess.frame_skip=2"),
                        seeds=(0, 1, 2), note="pixels 84x84, frame skip 2, DrQ's pairing, the aux loss"))
+    # level 5 needs more game time than the arena (from the state vector it leaves random only after 150k
+    # steps at frame skip 4): the same recipe to 320k agent steps, epsilon over the same first 80k (0.25
+    # of 320k), so that its first 200k steps are pix84_level5_fs2aux's; the replay memory saved to go on
+    fs2aux5 = next(j for j in out if j.name == "pix84_level5_fs2aux")
+    out.append(Job("pix84_level5_fs2aux_320k", "long", "level5",
+                   (*(o for o in fs2aux5.overrides if not o.startswith(("total_steps=", "agent.exploration_fraction="))),
+                    "total_steps=320000", "agent.exploration_fraction=0.25", "checkpoint.save_replay=true"),
+                   seeds=(0, 1, 2), note="level 5, pixels 84x84, frame skip 2, DrQ's pairing, the aux loss, 320k agent steps"))
     # the state vector with what level 2's diagnostics found: twice the replay ratio, the sparse
     # score, 60k steps (level 2's row: the diagnostics' own train_freq=2 runs)
     for row in ("level3", "level4", "level5", "arena2x"):
