@@ -304,7 +304,8 @@ def jobs() -> list[Job]:
                     "total_steps=320000", "agent.exploration_fraction=0.25", "checkpoint.save_replay=true"), seeds=(0, 1, 2),
                    note="the level-4 preset at frame skip 2, run on to 320k agent steps"))
     # and on to 480k: its 320k run's directory copied and resumed (resume=, total_steps=480000; epsilon
-    # reached its floor at 80k, so the longer schedule changes nothing), the same run step for step
+    # reached its floor at 80k, so the longer schedule changes nothing): the same network, optimizer,
+    # replay memory and counters; only the episodes in flight at 320k start anew (the env's state is not saved)
     long4 = next(j for j in out if j.name == "pix84_level4_fs2_320k")
     out.append(Job("pix84_level4_fs2_480k", "long", "level4",
                    (*(o for o in long4.overrides if not o.startswith("total_steps=")), "total_steps=480000"),
@@ -457,7 +458,10 @@ def finished(job: Job, out: Path) -> list[dict[str, Any]]:
     runs = []
     for seed in job.seeds:
         run_dir = job.run_dir(out, seed)
-        result = _recall("runs", run_dir.name, load(run_dir / "eval.json"))
+        on_disk = load(run_dir / "eval.json")
+        if on_disk is not None and job.extra.get("resume_from") and on_disk["env_steps"] < job.total_steps:
+            on_disk = None  # the copy of the run it extends, not yet resumed to its own total_steps
+        result = _recall("runs", run_dir.name, on_disk)
         if result is not None:
             runs.append({**result, "seed": seed, "run_dir": str(run_dir)})
     return runs

@@ -138,6 +138,26 @@ def level4_run_on_table(out: Path, base: dict[str, Any]) -> list[str]:
         (100_000, 160_000, 200_000, 240_000, 280_000, 320_000), 280_000, (("level4_fs2", AT_FS2),))
 
 
+def level4_480k_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 4's 320k run resumed to 480k agent steps (the same network and replay memory) beside the
+    320k run; the 480k run's mean from 440k on."""
+    return runs_table(out, base, "level 4, pixels, the preset run on, agent steps", (
+        ("pix84_level4_fs2_320k", "320k agent steps", 0),
+        ("pix84_level4_fs2_480k", "resumed to 480k: `resume=<the 320k run> total_steps=480000`", 0)),
+        (200_000, 280_000, 320_000, 360_000, 400_000, 440_000, 480_000), 440_000, (("level4_fs2", AT_FS2),))
+
+
+def level5_long_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 5 with level 3's recipe at frame skip 4 (100k agent steps) and with the arena's preset's
+    recipe (frame skip 2, the aux loss) for 320k agent steps (160k steps of 4 frames), every evaluation
+    at the same game time, the mean from 140k (x 4 frames) on; random and the expert at each rate."""
+    return runs_table(out, base, "level5, pixels, game time in steps of 4 frames", (
+        ("pix84_level5_b128shift", "level 3's recipe at frame skip 4 (100k agent steps)", 4),
+        ("pix84_level5_fs2aux_320k", "frame skip 2 and the aux loss (the arena's preset), 320k agent steps", 2)),
+        (20_000, 40_000, 60_000, 80_000, 100_000, 120_000, 140_000, 160_000), 140_000,
+        (("level5", BASE), ("level5_fs2", AT_FS2)))
+
+
 def wide_fs2_table(out: Path, base: dict[str, Any], row: str) -> list[str]:
     """Level 5 or the arena with level 3's recipe at frame skip 4 (100k agent steps) and with the recipe
     of the presets of levels 2 and 4 (frame skip 2, 200k agent steps: the same game time; the aux

@@ -195,3 +195,74 @@ def test_the_fs2_why_table_sets_each_variant_under_the_frame_skip_2_run(tmp_path
     assert lines[3] == ("| gamma 0.995 (frame skip 4's horizon in frames): `agent.gamma=0.995` | 1 | 9.0 | 7.0 | 5.0 | 3.0 "
                         "| 1.0 | 10.0 (10k) | 50% | 3.0 |")
     assert lines[4].startswith("| random / at frame skip 2 | | -4.9 / 22.2 |") and len(lines) == 5
+
+
+def test_the_480k_table_sets_the_resumed_run_under_the_320k_run_with_its_mean_from_440k(tmp_path):
+    """benchmarks/ladder_long.level4_480k_table: the 320k run's cells past 320k empty; the 480k run's
+    mean over its evaluations 440k-480k. A copy not yet resumed to 480k is not read as the 480k run."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_long import level4_480k_table
+
+    write = partial(_write_scores, tmp_path)
+    write("pix84_level4_fs2_320k", 0, [float(i) for i in range(32)], 0.69)
+    base = {"level4_fs2": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.9}}}
+    copy = tmp_path / "pix84_level4_fs2_480k_s0"
+    copy.mkdir()
+    (copy / "eval.json").write_text(json.dumps({"history": [], "catch_rate": 0.69, "return_mean": 31.0, "env_steps": 320_000}))
+    assert len(level4_480k_table(tmp_path, base)) == 4  # the 320k run and the baseline only
+    history = [{"step": 10_000 * (i + 1), "return_mean": float(i)} for i in range(48)]
+    (copy / "eval.json").write_text(json.dumps({"history": history, "catch_rate": 0.75, "return_mean": 47.0,
+                                                "env_steps": 480_000}))
+    lines = level4_480k_table(tmp_path, base)
+    assert lines[0].endswith("| best (step) | good caught, last | mean at 440k-480k |")
+    assert lines[2] == "| 320k agent steps | 0 | 19.0 | 27.0 | 31.0 |  |  |  |  | 31.0 (320k) | 69% |  |"
+    assert lines[3] == ("| resumed to 480k: `resume=<the 320k run> total_steps=480000` | 0 | 19.0 | 27.0 | 31.0 | 35.0 "
+                        "| 39.0 | 43.0 | 47.0 | 47.0 (480k) | 75% | 45.0 |")
+    assert lines[4].startswith("| random / at frame skip 2 | | -5.4 / 23.9 |") and len(lines) == 5
+
+
+def test_the_level5_long_table_puts_the_320k_run_at_the_game_time_of_frame_skip_4(tmp_path):
+    """benchmarks/ladder_long.level5_long_table: the 320k agent steps at frame skip 2 in the columns of
+    half their agent steps, up to 160k; level 3's recipe's 100k run beside it; the mean from 140k."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_long import level5_long_table
+
+    write = partial(_write_scores, tmp_path)
+    write("pix84_level5_b128shift", 0, [-4.7] * 10, 0.14)
+    write("pix84_level5_fs2aux_320k", 0, [0.25 * (i + 1) - 5.0 for i in range(32)], 0.40)
+    base = {"level5": {"random": {"return_mean": -4.7}, "expert": {"return_mean": 5.8}},
+            "level5_fs2": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 6.1}}}
+    lines = level5_long_table(tmp_path, base)
+    assert lines[0].endswith("| at 160k | best (step) | good caught, last | mean at 140k-160k |")
+    assert lines[2] == ("| level 3's recipe at frame skip 4 (100k agent steps) | 0 | -4.7 | -4.7 | -4.7 | -4.7 | -4.7 "
+                        "|  |  |  | -4.7 (10k) | 14% |  |")
+    assert lines[3] == ("| frame skip 2 and the aux loss (the arena's preset), 320k agent steps | 0 | -4.0 | -3.0 | -2.0 "
+                        "| -1.0 | 0.0 | 1.0 | 2.0 | 3.0 | 3.0 (160k) | 40% | 2.5 |")
+    assert lines[4].startswith("| random / scripted expert | | -4.7 / 5.8 |")
+    assert lines[5].startswith("| random / at frame skip 2 | | -4.9 / 6.1 |") and len(lines) == 6
+
+
+def test_a_resumed_job_copies_the_run_it_extends_and_resumes_the_copy(tmp_path, monkeypatch):
+    """benchmarks/ladder.run on a job with ``resume_from``: refused in one line while the run it
+    extends has no last.pt; then that run's directory is copied and train.py resumes the copy to the
+    job's total_steps (the original keeps its files); a copy already at total_steps is skipped."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import ladder
+
+    calls = []
+    monkeypatch.setattr(ladder.subprocess, "run", lambda cmd, **kw: calls.append(cmd))
+    with pytest.raises(SystemExit, match="pix84_level4_fs2_480k_s0 resumes .* no checkpoints/last.pt; run "
+                                         "pix84_level4_fs2_320k_s0 first"):
+        ladder.run(["long"], tmp_path, only=["pix84_level4_fs2_480k_s0"])
+    origin = tmp_path / "pix84_level4_fs2_320k_s0"
+    (origin / "checkpoints").mkdir(parents=True)
+    (origin / "checkpoints" / "last.pt").write_bytes(b"weights")
+    (origin / "eval.json").write_text(json.dumps({"env_steps": 320_000, "history": []}))
+    ladder.run(["long"], tmp_path, only=["pix84_level4_fs2_480k_s0"])
+    copy = tmp_path / "pix84_level4_fs2_480k_s0"
+    assert (copy / "checkpoints" / "last.pt").read_bytes() == b"weights" and (origin / "checkpoints" / "last.pt").is_file()
+    assert calls == [[sys.executable, "train.py", f"resume={copy}", "total_steps=480000", "torch_threads=1",
+                      "progress=false", "eval.video=false"]]
+    (copy / "eval.json").write_text(json.dumps({"env_steps": 480_000, "history": []}))
+    ladder.run(["long"], tmp_path, only=["pix84_level4_fs2_480k_s0"])
+    assert len(calls) == 1
