@@ -6,7 +6,7 @@
 # 14.4 [13.9, 17.5] (median [min, max]), 80% [79%, 82%] of the good orbs caught (means of the last
 # five evaluations 15.5 / 14.0 / 13.9);
 # random -3.9, scripted expert 16.2 at this control rate (15.5 at frame skip 4): LEARNED to the
-# issue's 80% of the expert: 0.89 [0.86, 1.08] of 16.2.  At 100k agent steps (33-35 min; total_steps=100000
+# goal of 80% of the expert: 0.89 [0.86, 1.08] of 16.2.  At 100k agent steps (33-35 min; total_steps=100000
 # agent.exploration_fraction=0.8 is the same run to there) 12.6 / 13.5 / 9.6.
 # Frame skip 2: a decision every 2 frames, so the 4 stacked frames span 8 frames, not 16.  The preset
 # before, at frame skip 4 for the same game time (preprocess.frame_skip=4 total_steps=100000, epsilon

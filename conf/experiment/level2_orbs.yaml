@@ -3,7 +3,8 @@
 # (level 2 itself), promoted when a greedy evaluation catches promote_at of the good orbs.
 # The one-orb stage is level 2's speed and bounces alone, which the level-2 ablation learned
 # (docs/ladder.md); the question is whether the agent then keeps it with more orbs.
-# Reproduce: python train.py experiment=level2_orbs torch_threads=1
+# Reproduce: python train.py experiment=level2_orbs total_steps=250000 torch_threads=1 (docs/ladder.md's run
+# stopped at 250k; the preset's 300k gives the last stage 50k more steps)
 defaults:
   - override /env: level2
 

@@ -5,7 +5,7 @@
 # 200,000 agent steps at frame skip 2 (400k frames of game time) in 60-62 min -> game score
 # 20.2 [17.6, 20.8] (median [min, max]), 85% [83%, 85%] of the good orbs caught (means of the last
 # five evaluations 19.5 / 18.0 / 19.0); random -4.9, scripted expert 22.2 at this control rate (24.0 at
-# frame skip 4): 0.91 [0.79, 0.94] of 22.2.  LEARNED to the issue's 80%: the median is 0.91;
+# frame skip 4): 0.91 [0.79, 0.94] of 22.2.  LEARNED to the goal of 80%: the median is 0.91;
 # seed 0's last evaluation (17.6) is 0.79, its mean over 160k-200k 19.5 (0.88).
 # At 100k agent steps (28-31 min; total_steps=100000 agent.exploration_fraction=0.8 is the same run
 # to there) 15.6 / 13.9 / 17.1.
@@ -19,7 +19,7 @@
 # epsilon over 40k, not earlier.  agent.aux_state_weight=1.0 (level 2's aux loss): 6.0 [5.3, 8.8],
 # not shown to help, so the preset goes without it.
 # From the state vector: 13.9 / 80% in 60k steps with agent.train_freq=2 (agent.augment=null: no frames
-# to shift; preprocess.frame_skip=4 as docs/ladder.md's state-vector runs).
+# to shift; agent.batch_size=32 and preprocess.frame_skip=4 as docs/ladder.md's state-vector runs).
 # Reproduce: python train.py experiment=level3 (add torch_threads=1 agent.actor_learner=false to match;
 # preprocess.frame_skip=4 total_steps=100000 for the preset before).
 defaults:
