@@ -296,6 +296,13 @@ def jobs() -> list[Job]:
                        ("experiment=level3", "preprocess.frame_skip=2", *change),
                        seeds=(0, 1, 2), note=f"the level-3 preset at frame skip 2, 100k agent steps, {note}",
                        extra={"change": change[-1], "what": note}))
+    # the other way round: frame skip 4 (the preset before, 100k steps, epsilon over 40k) with the
+    # n-step return over fewer frames: 3 steps span 12 frames there, 2 span 8 and 1 spans 4 (frame
+    # skip 2's 3 steps: 6). Does a shorter return lift frame skip 4 toward frame skip 2?
+    for n in (1, 2):
+        out.append(Job(f"pix84_level3_fs4_nstep{n}", "fs4nstep", "level3",
+                       ("experiment=level3", "agent.batch_size=128", "agent.augment=random_shift", f"agent.n_step={n}"),
+                       seeds=(0, 1, 2), note=f"the level-3 preset at frame skip 4, {n}-step returns ({4 * n} frames)"))
     # level 4's preset run on: 320k agent steps, epsilon over the same 80k (0.25 of 320k), so that its
     # first 200k steps are pix84_level4_fs2_long step for step; its checkpoints keep the replay memory,
     # so that resume=<its run dir> total_steps=<more> goes on as the same run

@@ -129,6 +129,18 @@ def fs2_why_table(out: Path, base: dict[str, Any]) -> list[str]:
         (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level3_fs2", AT_FS2),))
 
 
+def fs4_nstep_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 3 at frame skip 4 (100k agent steps, the preset before) with 3-, 2- and 1-step returns
+    (12, 8, 4 frames) beside frame skip 2's 100k agent steps (3 steps, 6 frames): the same number of
+    updates; each run's mean from 60k on."""
+    return runs_table(out, base, "level 3, pixels, 100k agent steps", (
+        ("pix84_level3_b128shift", "frame skip 4, 3-step returns, 12 frames (the preset before)", 0),
+        ("pix84_level3_fs4_nstep2", "frame skip 4, 2-step returns, 8 frames: `agent.n_step=2`", 0),
+        ("pix84_level3_fs4_nstep1", "frame skip 4, 1-step returns, 4 frames: `agent.n_step=1`", 0),
+        ("pix84_level3_fs2", "frame skip 2, 3-step returns, 6 frames (epsilon over 80k)", 0)),
+        (20_000, 40_000, 60_000, 80_000, 100_000), 60_000, (("level3", BASE), ("level3_fs2", AT_FS2)))
+
+
 def level4_run_on_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 4's preset (frame skip 2) run on to 320k agent steps, epsilon over the same 80k (its
     first 200k steps are the 200k run's), beside the preset's 200k runs; the mean from 280k on."""

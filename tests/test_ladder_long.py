@@ -266,3 +266,26 @@ def test_a_resumed_job_copies_the_run_it_extends_and_resumes_the_copy(tmp_path, 
     (copy / "eval.json").write_text(json.dumps({"env_steps": 480_000, "history": []}))
     ladder.run(["long"], tmp_path, only=["pix84_level4_fs2_480k_s0"])
     assert len(calls) == 1
+
+
+def test_the_fs4_nstep_table_sets_the_shorter_returns_between_frame_skip_4_and_2(tmp_path):
+    """benchmarks/ladder_long.fs4_nstep_table: the frame-skip-4 runs with 3-, 2- and 1-step returns and
+    frame skip 2's run, all in agent steps (the same updates), each with its mean from 60k on."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_long import fs4_nstep_table
+
+    write = partial(_write_scores, tmp_path)
+    write("pix84_level3_b128shift", 1, [1.0] * 10, 0.70)
+    write("pix84_level3_fs4_nstep2", 0, [float(i) for i in range(10)], 0.75)
+    write("pix84_level3_fs2", 0, [2.0 * i for i in range(10)], 0.85)
+    base = {"level3": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 24.0}},
+            "level3_fs2": {"random": {"return_mean": -4.9}, "expert": {"return_mean": 22.2}}}
+    lines = fs4_nstep_table(tmp_path, base)
+    assert lines[0].endswith("| at 100k | best (step) | good caught, last | mean at 60k-100k |")
+    assert lines[2] == "| frame skip 4, 3-step returns, 12 frames (the preset before) | 1 | 1.0 | 1.0 | 1.0 | 1.0 | 1.0 | 1.0 (10k) | 70% | 1.0 |"
+    assert lines[3] == ("| frame skip 4, 2-step returns, 8 frames: `agent.n_step=2` | 0 | 1.0 | 3.0 | 5.0 | 7.0 | 9.0 "
+                        "| 9.0 (100k) | 75% | 7.0 |")
+    assert lines[4] == ("| frame skip 2, 3-step returns, 6 frames (epsilon over 80k) | 0 | 2.0 | 6.0 | 10.0 | 14.0 | 18.0 "
+                        "| 18.0 (100k) | 85% | 14.0 |")  # no 1-step run: no row
+    assert lines[5].startswith("| random / scripted expert | | -4.9 / 24.0 |")
+    assert lines[6].startswith("| random / at frame skip 2 | | -4.9 / 22.2 |") and len(lines) == 7
