@@ -43,7 +43,7 @@ from ladder_ablations import (  # noqa: E402
     reward_table,
     state_diag_table,
 )
-from ladder_cue import band_contrast, cue_table, cue_training_table, paired_cue_table  # noqa: E402
+from ladder_cue import band_contrast, cue_table, cue_training_table, paired_cue_table, run_on_paired_table  # noqa: E402
 from ladder_jobs import (  # noqa: E402
     LEVEL5,
     PROJECT,
@@ -300,6 +300,8 @@ def collect(out: Path, images: Path) -> str:
             "## Level 4's preset run on to 480k agent steps", *level4_480k_table(out, base), "",
             "## Goal cue, paired, at frame skip 2, 480k agent steps (level 4, pixels, 50 episodes)",
             *paired_cue_table(out, job="pix84_level4_fs2_480k"), "",
+            "## Level 4's run on, checkpoint by checkpoint, on the paired episodes (seed 0, band shown)",
+            *run_on_paired_table(out), "",
             "## Levels 5 and the 2x arena with level 3's recipe",
             *recipe_table(out, base, "level5", WIDE_RECIPES["level5"]), "",
             *recipe_table(out, base, "arena2x", WIDE_RECIPES["arena2x"]), "",

@@ -145,6 +145,33 @@ def paired_cue_table(out: Path, job: str = "pix84_level4_b128shift", episodes: i
     return lines
 
 
+def run_on_paired_table(out: Path, names: tuple[str, ...] = ("pix84_level4_fs2_long", "pix84_level4_fs2_320k",
+                                                             "pix84_level4_fs2_480k"),
+                        seed: int = 0, episodes: int = 50, first: int = 2_000_000) -> list[str]:
+    """One training seed's checkpoints along a run on (level 4: 200k, 320k, 480k agent steps), each on
+    the same ``episodes`` paired episodes with the band shown (paired_cue_table's, read from its
+    cache): the score, and its difference from the checkpoint before, per episode, with the
+    Wilcoxon signed-rank p-value (two-sided)."""
+    from scipy.stats import wilcoxon
+
+    named = {j.name: j for j in jobs()}
+    lines = [f"| checkpoint, seed {seed} ({episodes} episodes, band shown) | agent steps | game score (mean +- s.e.) "
+             "| minus the one before (mean +- s.e.) | signed-rank p |", "|---|---|---|---|---|"]
+    before = None
+    for name in names:
+        runs = [r for r in finished(named[name], out) if r["seed"] == seed]
+        res = evaluate(runs[0]["run_dir"], out / "cue_paired" / f"{name}_s{seed}_shown", [], episodes, first) if runs else None
+        if res is None:
+            continue
+        scores = np.asarray(res["scores"], dtype=float)
+        diff = p = ""
+        if before is not None:
+            diff, p = _mean_se(scores - before), _p(wilcoxon(scores, before).pvalue)
+        lines.append(f"| {name} | {res['env_steps']:,} | {_mean_se(scores)} | {diff} | {p} |")
+        before = scores
+    return lines
+
+
 def _paired_row(what: str, mode: str, res: dict, scores: np.ndarray, base: np.ndarray | None) -> str:
     """A row of the paired table: ``base`` (the band shown, the same seeds) gives the difference column."""
     from scipy.stats import wilcoxon

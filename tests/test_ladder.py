@@ -438,6 +438,25 @@ def test_the_paired_cue_table_tests_each_mode_against_the_band_shown(tmp_path):
     assert len(lines) == 9
 
 
+def test_the_run_on_paired_table_tests_each_checkpoint_against_the_one_before(tmp_path):
+    """benchmarks/ladder_cue.run_on_paired_table: seed 0's checkpoints along level 4's run on, each
+    on the same paired episodes (the band shown): the per-episode difference from the checkpoint
+    before, mean +- s.e., and the signed-rank p; three episodes all 2 higher give p = 0.25. A
+    checkpoint not evaluated (480k here) has no row."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from ladder_cue import run_on_paired_table
+
+    for name, steps, s in (("pix84_level4_fs2_long", 200_000, [1, 2, 3]), ("pix84_level4_fs2_320k", 320_000, [3, 4, 5])):
+        (tmp_path / f"{name}_s0").mkdir()
+        (tmp_path / f"{name}_s0" / "eval.json").write_text(json.dumps({"return_mean": 0.0, "env_steps": steps}))
+        dest = tmp_path / "cue_paired" / f"{name}_s0_shown"
+        dest.mkdir(parents=True)
+        (dest / "eval_last.json").write_text(json.dumps({"scores": s, "episodes": 3, "env_steps": steps}))
+    lines = run_on_paired_table(tmp_path, episodes=3)
+    assert lines[2] == "| pix84_level4_fs2_long | 200,000 | 2.00 +- 0.58 |  |  |"
+    assert lines[3] == "| pix84_level4_fs2_320k | 320,000 | 4.00 +- 0.58 | 2.00 +- 0.00 | 0.250 |" and len(lines) == 4
+
+
 def test_the_paired_cue_table_sets_the_twin_trained_without_the_band_beside_its_seed(tmp_path):
     """The nocue twin plays hidden on the same seeds; its differences are from the band-seeing run of
     the same training seed, shown: here 1 higher on each of 3 seeds, p = 0.25 as above."""
