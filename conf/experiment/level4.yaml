@@ -8,6 +8,11 @@
 # to the expert.  But it reads the goal from the pixels: on 50 paired episodes
 # (benchmarks/ladder_cue.py) it scores 1.94 / 0.12 / -0.24 with the band, and a band that always
 # shows the wrong colour costs it 6.2-9.4 points an episode (Wilcoxon p < 2e-9), a hidden one 3.4-6.0.
+# The expert also reads the goal clock, which no frame shows; the expert that follows the band only
+# scores 14.4, and the preset is 0.30 [0.21, 0.54] of the way from random to it.  Longer (seed 0,
+# total_steps=320000 agent.exploration_fraction=0.25 checkpoint.save_replay=true, then resumed to
+# 480k): 4.42 at 320k and 4.84 at 480k on the paired episodes (1.94 at 200k): level from 320k on,
+# 162 min in all ("Level 4's run on to 480k agent steps").
 # The preset before, at frame skip 4 for the same game time (preprocess.frame_skip=4
 # total_steps=100000, 36-47 min): -2.7 [-3.6, -1.2], and -2.48 / -1.94 / -1.88 on those episodes
 # (wrong band: -3.4 to -4.4); every frame-skip-2 seed above every one of those there and in the
