@@ -44,22 +44,7 @@ from ladder_ablations import (  # noqa: E402
     state_diag_table,
 )
 from ladder_cue import band_contrast, cue_table, cue_training_table, paired_cue_table, run_on_paired_table  # noqa: E402
-from ladder_jobs import (  # noqa: E402
-    LEVEL5,
-    PROJECT,
-    ROOT,
-    ROWS,
-    Job,
-    bad_catches,
-    cell,
-    compose,
-    evaluate,
-    finished,
-    jobs,
-    load,
-    save_record,
-    use_record,
-)
+from ladder_jobs import LEVEL5, ROOT, ROWS, Job, jobs  # noqa: E402
 from ladder_long import (  # noqa: E402
     aux_long_table,
     drq_long_table,
@@ -75,6 +60,7 @@ from ladder_long import (  # noqa: E402
     state_long_table,
     wide_fs2_table,
 )
+from ladder_runs import PROJECT, bad_catches, cell, compose, evaluate, finished, load, save_record, use_record  # noqa: E402
 
 
 def run(groups: list[str], out: Path, only: list[str] | None = None) -> None:

@@ -17,7 +17,8 @@ from statistics import median
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ladder_jobs import finished, jobs  # noqa: E402
+from ladder_jobs import jobs  # noqa: E402
+from ladder_runs import finished  # noqa: E402
 
 MARKS = (20_000, 40_000, 60_000, 80_000, 100_000)
 

@@ -34,7 +34,8 @@ import torch.nn.functional as F
 from hydra.errors import HydraException
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ladder_jobs import STATE, compose  # noqa: E402
+from ladder_jobs import STATE  # noqa: E402
+from ladder_runs import compose  # noqa: E402
 
 from orbcatch.config.build import env_factory, q_network  # noqa: E402
 from orbcatch.envs.expert import make_policy  # noqa: E402

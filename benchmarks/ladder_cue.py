@@ -15,7 +15,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from ladder_jobs import bad_catches, cell, compose, evaluate, finished, jobs, load  # noqa: E402
+from ladder_jobs import jobs  # noqa: E402
+from ladder_runs import bad_catches, cell, compose, evaluate, finished, load  # noqa: E402
 
 CUE_MODES = {"shown": None, "hidden": "false", "wrong": "wrong", "frozen": "frozen"}
 

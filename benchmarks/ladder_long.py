@@ -23,7 +23,8 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ladder_ablations import baseline_row, finished_or_stopped, score_row, score_row_with_mean, seed_header  # noqa: E402
-from ladder_jobs import finished, jobs  # noqa: E402
+from ladder_jobs import jobs  # noqa: E402
+from ladder_runs import finished  # noqa: E402
 
 
 def long_table(out: Path, base: dict[str, Any]) -> list[str]:

@@ -489,7 +489,7 @@ def test_the_ladder_table_scores_a_flipping_goal_against_the_band_only_expert_to
     a row where both experts agree gets none."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import ladder
-    from ladder_jobs import use_record
+    from ladder_runs import use_record
 
     use_record(None)
     for name, score in (("pix84_level4_fs2_long", 0.6), ("pix84_level3_fs2_long", 20.2)):
@@ -550,6 +550,7 @@ def test_the_record_keeps_a_finished_run_and_its_evaluations_after_the_run_direc
 
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import ladder_jobs as lj
+    import ladder_runs as lr
 
     job = {j.name: j for j in lj.jobs()}["pix_level1_main"]
     out, record = tmp_path / "ladder", tmp_path / "docs" / "ladder_record.json"
@@ -560,32 +561,32 @@ def test_the_record_keeps_a_finished_run_and_its_evaluations_after_the_run_direc
     dest.mkdir(parents=True)
     (dest / "eval_last.json").write_text(json.dumps({"return_mean": 21.0}))
     try:
-        lj.use_record(record)
-        assert [r["return_mean"] for r in lj.finished(job, out)] == [22.5]
-        assert lj.evaluate(str(run), dest, [])["return_mean"] == 21.0
-        lj.save_record()
+        lr.use_record(record)
+        assert [r["return_mean"] for r in lr.finished(job, out)] == [22.5]
+        assert lr.evaluate(str(run), dest, [])["return_mean"] == 21.0
+        lr.save_record()
         shutil.rmtree(out)
-        lj.use_record(record)  # a new collect: only the record is left
-        runs = lj.finished(job, out)
+        lr.use_record(record)  # a new collect: only the record is left
+        runs = lr.finished(job, out)
         assert [(r["seed"], r["return_mean"], r["history"][0]["return_mean"]) for r in runs] == [(1, 22.5, 20.0)]
-        assert lj.evaluate(str(run), dest, [])["return_mean"] == 21.0  # no checkpoint: not rerun, recalled
+        assert lr.evaluate(str(run), dest, [])["return_mean"] == 21.0  # no checkpoint: not rerun, recalled
         run.mkdir(parents=True)
         (run / "eval.json").write_text(json.dumps({"return_mean": 9.0, "history": []}))  # a reproduction
-        assert [r["return_mean"] for r in lj.finished(job, out)] == [9.0]
-        lj.save_record()
+        assert [r["return_mean"] for r in lr.finished(job, out)] == [9.0]
+        lr.save_record()
         assert json.loads(record.read_text())["runs"]["pix_level1_main_s1"]["return_mean"] == 9.0
-        lj.use_record(None)
+        lr.use_record(None)
         shutil.rmtree(out)
-        assert lj.finished(job, out) == [] and lj.evaluate(str(run), dest, []) is None
+        assert lr.finished(job, out) == [] and lr.evaluate(str(run), dest, []) is None
     finally:
-        lj.use_record(None)
+        lr.use_record(None)
 
 
 def test_collect_with_an_empty_record_option_reads_the_run_directories_only(tmp_path, monkeypatch):
     """``ladder.py collect --record ''`` turns the record off (an empty string, not the folder '.')."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import ladder
-    import ladder_jobs as lj
+    import ladder_runs as lr
 
     seen = []
     monkeypatch.setattr(ladder, "collect", lambda out, images: "")
@@ -593,7 +594,7 @@ def test_collect_with_an_empty_record_option_reads_the_run_directories_only(tmp_
     monkeypatch.setattr(ladder, "save_record", lambda: None)
     ladder.main(["collect", "--out", str(tmp_path), "--record", ""])
     ladder.main(["collect", "--out", str(tmp_path), "--record", str(tmp_path / "r.json")])
-    assert seen == [None, tmp_path / "r.json"] and lj.RECORD["path"] is None
+    assert seen == [None, tmp_path / "r.json"] and lr.RECORD["path"] is None
 
 
 def test_the_curves_label_each_group_once_whichever_seeds_were_run(tmp_path):
@@ -601,7 +602,7 @@ def test_the_curves_label_each_group_once_whichever_seeds_were_run(tmp_path):
     row, the preset) still names its group in the legend, and the picture is written."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from ladder import curves
-    from ladder_jobs import use_record
+    from ladder_runs import use_record
 
     use_record(None)
     run = tmp_path / "pix84_level4_fs2_long_s2"
@@ -620,7 +621,7 @@ def test_the_curves_draw_random_and_the_expert_at_the_pixel_rows_frame_skip(tmp_
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import matplotlib.axes
     from ladder import curves
-    from ladder_jobs import use_record
+    from ladder_runs import use_record
 
     use_record(None)
     drawn = []
@@ -639,7 +640,8 @@ def test_the_level5_diagnostics_take_back_one_change_each_and_are_read_against_t
     table reads each run's evaluations from 30k on against random and expert on the changed level."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from ladder_ablations import level5_diag_table
-    from ladder_jobs import jobs, use_record
+    from ladder_jobs import jobs
+    from ladder_runs import use_record
 
     use_record(None)
     named = {j.name: j for j in jobs()}
@@ -670,8 +672,8 @@ def test_a_200k_run_stopped_early_is_read_from_its_tensorboard_events_and_says_w
     from torch.utils.tensorboard import SummaryWriter
 
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from ladder_jobs import use_record
     from ladder_long import drq_long_table
+    from ladder_runs import use_record
 
     use_record(None)
     writer = SummaryWriter(str(tmp_path / "pix84_level2_b128shift_long_s2" / "tb"))
@@ -741,7 +743,7 @@ def test_the_baselines_cover_each_row_at_frame_skip_4_and_2(tmp_path, monkeypatc
     at frame skip 2 and at 4 (level 3's older tables read the latter), each played at that rate."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import ladder
-    from ladder_jobs import use_record
+    from ladder_runs import use_record
 
     import orbcatch.envs.expert as expert
 

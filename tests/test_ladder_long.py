@@ -170,8 +170,9 @@ def test_the_fs2_why_table_sets_each_variant_under_the_frame_skip_2_run(tmp_path
     """benchmarks/ladder_long.fs2_why_table: the level-3 frame-skip-2 run, then a row per run of group
     fs2why labelled with its one change, which composes to the 100k run with exactly that changed."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from ladder_jobs import compose, jobs, use_record
+    from ladder_jobs import jobs
     from ladder_long import fs2_why_table
+    from ladder_runs import compose, use_record
 
     use_record(None)
     named = {j.name: j for j in jobs()}
