@@ -9,6 +9,10 @@
 # expert, level 4 (all three back) reaches 0.38: the difficulties add up, none blocks alone.
 # Run on to 300k steps the state vector leaves random after 150k (0.48 of the way to the expert at
 # 300k, one seed; docs/ladder.md, "Level 4's ceiling"): a pixel run needs far more than this budget.
+# The arena's preset on this level for 320k agent steps (preprocess=gray84_stack4 reward=sparse
+# agent.batch_size=128 agent.augment=random_shift agent.aux_state_weight=1.0 preprocess.frame_skip=2
+# total_steps=320000 agent.exploration_fraction=0.25; seed 0, 107 min): -4.2, 25% caught, where
+# random scores -4.2 at that rate: not learned either (docs/ladder.md, "Level 5 with the arena's preset").
 # Reproduce: python train.py experiment=level5 (add torch_threads=1 to match).
 defaults:
   - override /env: level5
