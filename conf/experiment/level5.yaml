@@ -1,9 +1,10 @@
 # @package _global_
 # Level 5 from pixels: pegs, 4 orbs, a 1.5x wider arena.
-# Measured (seed 0, torch_threads=1 on this shared 2-core CPU machine; docs/ladder.md):
-# 50,000 steps in 12.3 min -> game score -5.1, 17% of the good orbs caught; random -4.7,
-# scripted expert 5.8.  NOT learned: at the random agent's level (the budget is what this
-# machine had left, not a recommendation).
+# Measured (seed 0, torch_threads=1, one core of a 2-core CPU machine; docs/ladder.md): 50,000 steps
+# in 3.8 min (AMD EPYC, the other core running set-up; 12.3 min on the first machine, shared) ->
+# game score -3.7, 23% of the good orbs caught (the first run: -5.1 / 17%); random -4.7, scripted
+# expert 5.8.  NOT learned: at the random agent's level (the budget is what this machine had
+# left, not a recommendation).
 # Why (docs/ladder.md, "Why level 5 is not learned"): even from the state vector it stays near
 # random; taking back one of pegs / width / orbs lifts it from 0.08 to 0.11-0.22 of the way to the
 # expert, level 4 (all three back) reaches 0.38: the difficulties add up, none blocks alone.
