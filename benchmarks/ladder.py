@@ -60,7 +60,18 @@ from ladder_long import (  # noqa: E402
     state_long_table,
     wide_fs2_table,
 )
-from ladder_runs import PROJECT, bad_catches, cell, compose, evaluate, finished, load, save_record, use_record  # noqa: E402
+from ladder_runs import (  # noqa: E402
+    PROJECT,
+    bad_catches,
+    cell,
+    complete,
+    compose,
+    evaluate,
+    finished,
+    load,
+    save_record,
+    use_record,
+)
 
 
 def run(groups: list[str], out: Path, only: list[str] | None = None) -> None:
@@ -74,8 +85,7 @@ def run(groups: list[str], out: Path, only: list[str] | None = None) -> None:
         todo = [named[name] for name in only]
     for job, seed in todo:
         run_dir, source = job.run_dir(out, seed), job.extra.get("resume_from")
-        done = load(run_dir / "eval.json")
-        if done is not None and (not source or done["env_steps"] >= job.total_steps):
+        if complete(job, load(run_dir / "eval.json")):
             continue
         if source and not run_dir.exists():  # a run resumed further: its own copy of the run it extends
             origin = out / f"{source}_s{seed}"

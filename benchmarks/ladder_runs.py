@@ -53,6 +53,13 @@ def _recall(kind: str, key: str, result: dict[str, Any] | None) -> dict[str, Any
     return RECORD[kind].get(key)
 
 
+def complete(job: Job, result: dict[str, Any] | None) -> bool:
+    """``result`` (a run directory's eval.json) is the job's finished run: for a job that resumes
+    another run (``resume_from``), only once it reached the job's own total_steps (before, it is
+    the copy of the run it extends)."""
+    return result is not None and (not job.extra.get("resume_from") or result["env_steps"] >= job.total_steps)
+
+
 def finished(job: Job, out: Path) -> list[dict[str, Any]]:
     """The finished runs of ``job``: each seed's eval.json (or the record's copy of it), with its seed
     and run directory (which may no longer exist)."""
@@ -60,9 +67,7 @@ def finished(job: Job, out: Path) -> list[dict[str, Any]]:
     for seed in job.seeds:
         run_dir = job.run_dir(out, seed)
         on_disk = load(run_dir / "eval.json")
-        if on_disk is not None and job.extra.get("resume_from") and on_disk["env_steps"] < job.total_steps:
-            on_disk = None  # the copy of the run it extends, not yet resumed to its own total_steps
-        result = _recall("runs", run_dir.name, on_disk)
+        result = _recall("runs", run_dir.name, on_disk if complete(job, on_disk) else None)
         if result is not None:
             runs.append({**result, "seed": seed, "run_dir": str(run_dir)})
     return runs
