@@ -272,6 +272,20 @@ def jobs() -> list[Job]:
                    ("experiment=level4", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
                     "total_steps=200000"), seeds=(0, 1, 2),
                    note="the level-4 preset at frame skip 2, the same game time"))
+    # is the pixel gap on level 4 binding the band's colour to the orbs'? ("Binding the band to the
+    # orbs"): the 100k-step run above (the preset's first 100k steps) with the orbs drawn by goodness
+    # (a diagnostic, not the game), and with a squeeze-and-excitation gate in the torso (the game)
+    fs2_100k = next(j for j in out if j.name == "pix84_level4_fs2").overrides
+    for name, change, note in (("orbs", "env.kwargs.level.show_goal_cue=orbs", "the orbs drawn by goodness"),
+                               ("se", "model=se_small_cnn", "a squeeze-and-excitation torso")):
+        out.append(Job(f"pix84_level4_fs2_{name}", "binding", "level4", (*fs2_100k, change), seeds=(0, 1, 2),
+                       note=f"the level-4 preset at frame skip 2, 100k agent steps, {note}", extra={"change": change}))
+    # DrQ's shift crops the 2-row cue band off a third of the sampled frames (dqn/augment.py): the
+    # preset (200k agent steps) with the band's rows left in place
+    out.append(Job("pix84_level4_fs2_keepband", "binding", "level4",
+                   (*next(j for j in out if j.name == "pix84_level4_fs2_long").overrides, "agent.augment_keep_rows=2"),
+                   seeds=(0, 1, 2), note="the level-4 preset, the cue band kept out of the shift",
+                   extra={"change": "agent.augment_keep_rows=2"}))
     # which part of frame skip 2 lifts level 3: its 100k run (pix84_level3_fs2) with one thing put back
     # as frame skip 4 has it: epsilon over 40k agent steps (frame skip 4's schedule in agent steps, not
     # in frames), gamma 0.995 (0.99 per 4 frames: frame skip 4's horizon in frames), and in frames the

@@ -85,3 +85,27 @@ def test_random_shift_on_a_state_vector_is_refused_before_training(tmp_path, com
     with pytest.raises(ConfigError, match="agent.augment = 'random_shift' shifts images"):
         train(compose_cfg(tiny_cartpole + ["agent.augment=random_shift"], tmp_path))
     assert not (tmp_path / "eval.json").exists() and not (tmp_path / "checkpoints").exists()
+
+
+def test_the_shift_crops_level_4s_cue_band_from_a_third_of_the_frames_and_keep_rows_keeps_it():
+    """Level 4's band is the top 2 rows of an 84x84 frame: with pad 4 the offsets dy = 6, 7, 8 (3 of
+    9) crop it off; ``keep_rows=2`` puts those rows back, and every other row is the plain shift."""
+    import gymnasium as gym
+
+    from orbcatch.envs.render import ORB_COLOURS
+
+    env = gym.make("orbcatch/OrbCatch-v0", level=4).unwrapped
+    env.reset(seed=0)
+    gray = np.asarray(env._observation() @ np.array([0.299, 0.587, 0.114]), dtype=np.uint8)
+    band = gray[0, 40]
+    assert (gray[:2] == band).all() and not (gray[2, 5:-5] == band).any()  # the band: 2 rows
+    frames = np.repeat(gray[None, None], 900, axis=0)  # (900, 1, 84, 84)
+    plain = random_shift(frames, 4, np.random.default_rng(0))
+    kept = random_shift(frames, 4, np.random.default_rng(0), keep_rows=2)
+    no_band = ~(plain[:, 0, :2, 40] == band).any(axis=1)
+    assert abs(no_band.mean() - 3 / 9) < 0.05
+    assert (kept[:, 0, :2] == band).all()
+    assert np.array_equal(kept[:, :, 2:], plain[:, :, 2:])
+    assert tuple(ORB_COLOURS[0]) == tuple(env._observation()[0, 40])
+    with pytest.raises(ConfigError, match=r"agent.augment_keep_rows = 84; allowed: an integer in \[0, 83\]"):
+        make_augment("random_shift", 4, (4, 84, 84), keep_rows=84)

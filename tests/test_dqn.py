@@ -7,7 +7,7 @@ import torch
 
 from orbcatch.dqn.agent import DQNAgent, td_target
 from orbcatch.dqn.fast import FastDQNAgent
-from orbcatch.dqn.networks import mlp, nature_cnn, small_cnn
+from orbcatch.dqn.networks import SqueezeExcite, mlp, nature_cnn, se_small_cnn, small_cnn
 from orbcatch.dqn.replay import ReplayBatch
 from orbcatch.errors import ConfigError
 from orbcatch.plugins import linear_schedule
@@ -101,13 +101,39 @@ def test_greedy_and_random_actions(agent_class):
 
 
 @pytest.mark.parametrize("factory, shape", [(nature_cnn, (4, 84, 84)), (small_cnn, (4, 84, 84)),
-                                            (small_cnn, (64, 64, 3)), (mlp, (40,))])
+                                            (small_cnn, (64, 64, 3)), (se_small_cnn, (4, 84, 84)), (mlp, (40,))])
 @pytest.mark.parametrize("dueling", [False, True])
 def test_networks_map_uint8_batches_to_q_values(factory, shape, dueling):
     net = factory(shape, 3, dueling=dueling)
     dtype = torch.float32 if len(shape) == 1 else torch.uint8
     x = torch.zeros((5, *shape), dtype=dtype)
     assert net(x).shape == (5, 3)
+
+
+def test_squeeze_excite_is_hu_et_al_eq_2_to_4_and_switches_a_channel_by_the_whole_frame():
+    torch.manual_seed(0)
+    se = SqueezeExcite(8, reduction=2)
+    x = torch.rand(3, 8, 5, 7)
+    z = x.mean(dim=(2, 3))
+    gate = torch.sigmoid(se.excite.weight @ torch.relu(se.squeeze.weight @ z.T + se.squeeze.bias[:, None])
+                         + se.excite.bias[:, None]).T
+    assert torch.allclose(se(x), x * gate[:, :, None, None], atol=1e-6)
+    # channel 0 at one pixel, gated by channel 1's mean over the whole map: the pixel's output
+    # changes when only a far-away part of the frame changes
+    with torch.no_grad():
+        se.squeeze.weight.zero_(), se.squeeze.bias.zero_(), se.excite.weight.zero_(), se.excite.bias.zero_()
+        se.squeeze.weight[0, 1] = 1.0
+        se.excite.weight[0, 0] = 10.0
+        se.excite.bias[0] = -5.0
+        a = torch.zeros(1, 8, 5, 7)
+        a[0, 0, 4, 6] = 1.0
+        b = a.clone()
+        b[0, 1, 0, :] = 1.0  # "the band": a row of channel 1 far from the pixel
+        ya, yb = se(a)[0, 0, 4, 6].item(), se(b)[0, 0, 4, 6].item()
+    assert ya == pytest.approx(1 / (1 + np.exp(5.0)), rel=1e-5) and yb == pytest.approx(
+        1 / (1 + np.exp(5.0 - 10.0 * 7 / 35)), rel=1e-5)
+    with pytest.raises(ValueError, match="model.reduction"):
+        se_small_cnn((4, 84, 84), 3, reduction=0)
 
 
 @AGENTS

@@ -760,3 +760,27 @@ def test_the_baselines_cover_each_row_at_frame_skip_4_and_2(tmp_path, monkeypatc
     assert json.loads((tmp_path / "baselines.json").read_text()).keys() == base.keys()
 
 
+
+
+@pytest.mark.parametrize("goal", [0, 1])
+def test_orbs_cue_mode_draws_goodness_on_the_orbs(goal):
+    """show_goal_cue="orbs": the good orbs are drawn in colour 0 whatever the goal, under a band of
+    colour 0; the true goal's frame with the colours swapped, and the true state vector."""
+    frames, vectors = {}, {}
+    for mode in (True, "orbs"):
+        env = gym.make("orbcatch/OrbCatch-v0", level=4, show_goal_cue=mode).unwrapped
+        env.reset(seed=3)
+        env.goal = goal
+        for _ in range(40):
+            env.step(0)
+        frames[mode], vectors[mode] = env._observation(), env._state_vector()
+        orbs = env.world.orb_cache
+    assert {c for _, _, c, _ in orbs} == {0, 1}  # both colours in the air
+    assert (frames["orbs"][0] == ORB_COLOURS[0]).all()
+    want = frames[True].copy()
+    want[:3] = frames["orbs"][:3]  # the band rows
+    for c in (0, 1):  # swap the orb colours when colour 1 is the goal
+        want[(frames[True] == ORB_COLOURS[c]).all(-1) & (np.arange(want.shape[0]) >= 3)[:, None]] = \
+            ORB_COLOURS[c ^ goal]
+    assert np.array_equal(frames["orbs"], want)
+    assert np.array_equal(vectors["orbs"], vectors[True])

@@ -24,6 +24,7 @@ per_alpha: 0.6
 per_beta0: 0.4            # importance-weight exponent, annealed to 1 over the run
 augment: null             # null | random_shift: shift sampled frames by up to augment_pad pixels (DrQ; dqn/augment.py)
 augment_pad: 4
+augment_keep_rows: 0      # the top rows the shift leaves in place (level 4's cue band: 2 rows at 84x84; dqn/augment.py)
 aux_state_weight: 0.0     # lambda of an auxiliary loss predicting OrbCatch's state vector from the frames (orbcatch/dqn/aux_state.py; 0: off)
 impl: auto                # textbook (orbcatch/dqn/agent.py) | fast (orbcatch/dqn/fast.py, same numbers) | auto: fast where it is the same computation
 agent_class: null         # your DQNAgent subclass, e.g. my_dqn.MyDQN (then the textbook update is used)

@@ -14,6 +14,13 @@ frames it has seen, which is what DrQ found slows DQN from pixels early in train
 
 Only the minibatch is shifted; the replay memory keeps the frames as they were seen, and acting
 and evaluation see the frames unshifted.
+
+``keep_rows = k`` puts the top k rows back as they were after the shift: a heads-up display
+that is not part of the scene.  Level 4's goal cue is a band of 2 rows at the top of an 84-pixel
+frame; a crop at ``dy > pad + 1`` (3 of the 9 offsets with ``pad = 4``) cuts it off, so a third
+of the shifted frames (of ``s`` and, independently, of ``s'``) show no goal at all, and the TD
+target of such a frame cannot depend on the goal.  Shifting down repeats the band's edge row
+(``mode="edge"``), which keeps it; only the shift up loses it.
 """
 
 from __future__ import annotations
@@ -27,8 +34,9 @@ from orbcatch.errors import ConfigError
 AUGMENTS = (None, "random_shift")
 
 
-def random_shift(images: np.ndarray, pad: int, rng: np.random.Generator) -> np.ndarray:
-    """``images`` (batch, ..., H, W), each shifted by its own random offset of up to ``pad`` pixels."""
+def random_shift(images: np.ndarray, pad: int, rng: np.random.Generator, keep_rows: int = 0) -> np.ndarray:
+    """``images`` (batch, ..., H, W), each shifted by its own random offset of up to ``pad`` pixels;
+    the top ``keep_rows`` rows of each kept where they were."""
     n, h, w = images.shape[0], images.shape[-2], images.shape[-1]
     widths = [(0, 0)] * (images.ndim - 2) + [(pad, pad), (pad, pad)]
     padded = np.pad(images, widths, mode="edge")
@@ -36,14 +44,20 @@ def random_shift(images: np.ndarray, pad: int, rng: np.random.Generator) -> np.n
     out = np.empty_like(images)
     for i in range(n):
         out[i] = padded[i, ..., dy[i]:dy[i] + h, dx[i]:dx[i] + w]
+    if keep_rows:
+        out[..., :keep_rows, :] = images[..., :keep_rows, :]
     return out
 
 
-def make_augment(name: str | None, pad: int, obs_shape: tuple[int, ...]
+def make_augment(name: str | None, pad: int, obs_shape: tuple[int, ...], keep_rows: int = 0
                  ) -> Callable[[np.ndarray, np.random.Generator], np.ndarray] | None:
     """The configured transform of sampled observations (``agent.augment``), or None."""
     if name not in AUGMENTS:
         raise ConfigError(f"agent.augment = {name!r} is unknown; allowed: {list(AUGMENTS)}")
+    h = obs_shape[-2] if len(obs_shape) >= 3 else 0
+    if not (isinstance(keep_rows, int) and not isinstance(keep_rows, bool) and 0 <= keep_rows < max(h, 1)):
+        raise ConfigError(f"agent.augment_keep_rows = {keep_rows!r}; allowed: an integer in [0, {max(h - 1, 0)}] "
+                          "(the top rows the shift leaves in place)")
     if name is None:
         return None
     if len(obs_shape) < 3:
@@ -51,4 +65,4 @@ def make_augment(name: str | None, pad: int, obs_shape: tuple[int, ...]
                           f"{tuple(obs_shape)}; allowed: agent.augment=null for state vectors")
     if not (isinstance(pad, int) and 1 <= pad < min(obs_shape[-2:])):
         raise ConfigError(f"agent.augment_pad = {pad!r}; allowed: an integer in [1, {min(obs_shape[-2:]) - 1}]")
-    return lambda images, rng: random_shift(images, pad, rng)
+    return lambda images, rng: random_shift(images, pad, rng, keep_rows)

@@ -44,6 +44,9 @@ def check_dqn(cfg: DictConfig) -> None:
     require(0 <= a.per_alpha <= 1, "agent.per_alpha", a.per_alpha, "in [0, 1]")
     require(0 <= a.per_beta0 <= 1, "agent.per_beta0", a.per_beta0, "in [0, 1]")
     require(a.get("augment") in AUGMENTS, "agent.augment", a.get("augment"), str(list(AUGMENTS)))
+    keep = a.get("augment_keep_rows", 0)
+    require(isinstance(keep, int) and not isinstance(keep, bool) and keep >= 0, "agent.augment_keep_rows", keep,
+            "an integer >= 0 (the top rows the shift leaves in place)")
     require(a.get("impl", "auto") in IMPLS, "agent.impl", a.get("impl"), str(list(IMPLS)))
     agent_class(cfg)  # importable and a DQNAgent subclass
     check_aux_state(cfg)
@@ -128,5 +131,6 @@ def replay_memory(cfg: DictConfig, obs_space: gym.spaces.Box, num_envs: int) -> 
     return ReplayMemory(a.buffer_size, obs_space.shape, obs_space.dtype, n_envs=num_envs,
                         frame_stack=stack if is_stacked else 1, n_step=a.n_step, gamma=a.gamma,
                         prioritized=a.prioritized, alpha=a.per_alpha, seed=cfg.seed,
-                        augment=make_augment(a.get("augment"), a.get("augment_pad", 4), tuple(obs_space.shape)),
+                        augment=make_augment(a.get("augment"), a.get("augment_pad", 4), tuple(obs_space.shape),
+                                             a.get("augment_keep_rows", 0)),
                         aux_dim=aux_state_size(cfg))

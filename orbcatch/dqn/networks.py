@@ -2,6 +2,8 @@
 
 * ``nature_cnn`` -- Mnih et al. 2015 (Nature): conv 32x8x8/4, 64x4x4/2, 64x3x3/1, fc 512;
 * ``small_cnn`` -- Mnih et al. 2013 (NIPS workshop): conv 16x8x8/4, 32x4x4/2, fc 256;
+* ``se_small_cnn`` -- small_cnn with a squeeze-and-excitation gate (Hu et al. 2018) after each
+  conv layer: every channel scaled by a function of the whole frame's pooled features;
 * ``mlp`` -- fully connected, for state vectors (OrbCatch ``obs_type="state"``, CartPole).
 
 Each takes a ``dueling`` flag (Wang et al. 2016): ``Q(s, a) = V(s) + A(s, a) - mean_a A(s, a)``.
@@ -56,16 +58,38 @@ def _channels_first(obs_shape: Sequence[int]) -> tuple[tuple[int, int, int], boo
     return (c, h, w), False, False
 
 
+class SqueezeExcite(nn.Module):
+    """Hu et al. 2018, eq. (2)-(4): ``x_c * sigmoid(W2 relu(W1 z))_c`` with ``z_c = mean_hw x_c``.
+
+    The gate of each channel is a function of the *whole* frame, so a feature at one place can be
+    switched by what is seen at another: on level 4 "a bright orb here" turned up or down by the
+    band's colour at the top of the frame, the product a plain conv torso can only form in its
+    fully connected layer, from every position's features separately."""
+
+    def __init__(self, channels: int, reduction: int = 4) -> None:
+        super().__init__()
+        hidden = max(4, channels // reduction)
+        self.squeeze, self.excite = nn.Linear(channels, hidden), nn.Linear(hidden, channels)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        z = x.mean(dim=(2, 3))                                                   # (batch, C), eq. (2)
+        gate = torch.sigmoid(linear(self.excite, torch.relu(linear(self.squeeze, z))))  # eq. (3)
+        return x * gate[:, :, None, None]                                        # eq. (4)
+
+
 class ConvQNetwork(nn.Module):
-    """Conv torso + Q head; ``layers`` are (out_channels, kernel, stride) triples."""
+    """Conv torso + Q head; ``layers`` are (out_channels, kernel, stride) triples;
+    ``se_reduction > 0`` puts a ``SqueezeExcite`` gate after every conv layer."""
 
     def __init__(self, obs_shape: Sequence[int], n_actions: int, layers: Sequence[Sequence[int]],
-                 hidden: int, dueling: bool = False) -> None:
+                 hidden: int, dueling: bool = False, se_reduction: int = 0) -> None:
         super().__init__()
         (c, h, w), self.permute, self.unsqueeze = _channels_first(obs_shape)
         convs, in_ch = [], c
         for out_ch, kernel, stride in layers:
             convs += [nn.Conv2d(in_ch, out_ch, kernel, stride), nn.ReLU()]
+            if se_reduction:
+                convs.append(SqueezeExcite(out_ch, se_reduction))
             in_ch = out_ch
         self.torso = nn.Sequential(*convs, nn.Flatten())
         with torch.no_grad():
@@ -103,6 +127,14 @@ def nature_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool = False, 
 def small_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool = False, hidden: int = 256) -> nn.Module:
     """Mnih et al. 2013: the first DQN (two conv layers), 4x cheaper than nature_cnn."""
     return ConvQNetwork(obs_shape, n_actions, [(16, 8, 4), (32, 4, 2)], hidden, dueling)
+
+
+def se_small_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool = False, hidden: int = 256,
+                 reduction: int = 4) -> nn.Module:
+    """small_cnn with a squeeze-and-excitation gate after each conv layer (Hu et al. 2018)."""
+    if not (isinstance(reduction, int) and not isinstance(reduction, bool) and reduction >= 1):
+        raise ValueError(f"model.reduction = {reduction!r}; allowed: an integer >= 1")
+    return ConvQNetwork(obs_shape, n_actions, [(16, 8, 4), (32, 4, 2)], hidden, dueling, se_reduction=reduction)
 
 
 class MLPQNetwork(nn.Module):

@@ -28,7 +28,7 @@ from orbcatch.errors import ConfigError
 ARENA_BASE_WIDTH = 400.0
 ARENA_HEIGHT = 400.0
 WALL_THICKNESS = 4.0  # walls, floor and the basket's rim are segments of radius WALL_THICKNESS / 2
-CUE_MODES = (False, True, "wrong", "frozen")  # values of LevelSpec.show_goal_cue
+CUE_MODES = (False, True, "wrong", "frozen", "orbs")  # values of LevelSpec.show_goal_cue
 
 
 @dataclass(frozen=True)
@@ -47,7 +47,9 @@ class LevelSpec:
     bad_orb_prob: float = 0.0  # probability that a new orb has the "other" colour
     goal_switch_interval: int = 0  # agent steps between goal-colour flips (0 = never)
     show_goal_cue: bool | str = False  # draw the good colour as a band at the top of the frame;
-    # for the goal-cue test also "wrong" (always the other colour) or "frozen" (colour 0 forever)
+    # for the goal-cue test also "wrong" (always the other colour) or "frozen" (colour 0 forever);
+    # "orbs", a diagnostic of the pixel gap: each orb drawn in colour 0 while good, colour 1 while
+    # bad, the band frozen at colour 0 (the frame shows goodness, nothing to bind band to orb)
     obstacles: tuple[tuple[float, float, float], ...] = ()  # pegs (x_frac, y_frac, radius)
     basket_width: float = 70.0
     basket_accel: float = 1800.0  # acceleration while LEFT/RIGHT is held

@@ -95,6 +95,9 @@ class OrbCatchEnv(gym.Env):
     the same lie.  With `show_goal_cue=False` on a level whose goal changes the state vector
     hides the goal as the band-less frame does: index 2 is 0 and each orb's flag is its colour
     (+1 colour 0, -1 colour 1), which is its goodness only while colour 0 is the goal.
+    `"orbs"` (a diagnostic, not a game) draws each orb in colour 0 while it is good and colour 1
+    while it is bad, under a band frozen at colour 0: the frame shows every orb's goodness, so
+    a pixel network need not bind the band's colour to the orbs'; the state vector is the true one.
     `render_mode="rgb_array"` draws at `render_size` (default 4x the observation height,
     arena aspect ratio); `"human"` opens a pygame window.
 
@@ -284,11 +287,13 @@ class OrbCatchEnv(gym.Env):
     def _shown_goal(self) -> int:
         """The goal the observation shows: the true one, or the goal-cue test's lie."""
         cue = self.spec_level.show_goal_cue
-        if cue in (False, True):
+        if cue in (False, True, "orbs"):
             return self.goal
         return 1 - self.goal if cue == "wrong" else 0  # "frozen": colour 0 forever
 
     def _draw(self, raster: Rasteriser) -> np.ndarray:
+        if self.spec_level.show_goal_cue == "orbs":  # goodness drawn on the orbs: good = colour 0
+            return raster.draw(self.world.basket_x, self.world.orb_cache, 0, flip=self.goal)
         goal = self._shown_goal() if self.spec_level.show_goal_cue else None
         return raster.draw(self.world.basket_x, self.world.orb_cache, goal)
 

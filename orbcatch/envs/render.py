@@ -103,13 +103,16 @@ class Rasteriser:
         return min(max(row, 0), self.h - shape[0]), min(max(col, 0), self.w - shape[1])
 
     def draw(self, basket_x: float, orbs: list[tuple],
-             goal: int | None) -> np.ndarray:
-        """Draw the current state; returns a view of the internal frame (copy it to keep it)."""
+             goal: int | None, flip: int = 0) -> np.ndarray:
+        """Draw the current state; returns a view of the internal frame (copy it to keep it).
+
+        ``flip=1`` draws every orb in the other colour (the ``"orbs"`` cue mode's recolouring).
+        """
         np.copyto(self.frame, self.backgrounds[goal])
         b = self.basket
         col = int((basket_x - self.spec.basket_width / 2) * self.sx)
         b.draw(self.flat, self.basket_row, min(max(col, 0), self.w - b.w))
         for x, y, colour, _ in orbs:
-            sprite = self.orbs[colour]
+            sprite = self.orbs[colour ^ flip]
             sprite.draw(self.flat, *self._corner(x, y, (sprite.h, sprite.w)))
         return self.frame
