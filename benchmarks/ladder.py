@@ -47,6 +47,7 @@ from ladder_cue import band_contrast, cue_table, cue_training_table, paired_cue_
 from ladder_jobs import LEVEL5, ROOT, ROWS, Job, jobs  # noqa: E402
 from ladder_long import (  # noqa: E402
     aux_long_table,
+    binding_table,
     drq_long_table,
     frame_skip_table,
     fs2_long_table,
@@ -298,6 +299,9 @@ def collect(out: Path, images: Path) -> str:
             *paired_cue_table(out, job="pix84_level4_fs2_480k"), "",
             "## Level 4's run on, checkpoint by checkpoint, on the paired episodes (seed 0, band shown)",
             *run_on_paired_table(out), "",
+            "## Level 4: the cue band kept out of the shift, and the orbs drawn by goodness", *binding_table(out, base), "",
+            "## Goal cue, paired, the cue band kept out of the shift (level 4, pixels, 50 episodes)",
+            *paired_cue_table(out, job="pix84_level4_fs2_keepband"), "",
             "## Levels 5 and the 2x arena with level 3's recipe",
             *recipe_table(out, base, "level5", WIDE_RECIPES["level5"]), "",
             *recipe_table(out, base, "arena2x", WIDE_RECIPES["arena2x"]), "",

@@ -9,6 +9,8 @@ past its budget, or at a finer control rate for the same game time, beside its o
 * ``fs2_why_table``: level 3's 100k run at frame skip 2 with one of frame skip 4's settings put back;
 * ``level4_run_on_table``: level 4's preset to 320k agent steps beside its 200k runs;
 * ``state_long_table``: the state vector's levels 4 and 5 to 300k steps beside their 60k runs;
+* ``binding_table``: level 4's preset with the cue band kept out of DrQ's shift, and with the orbs
+  drawn by goodness (a diagnostic), beside the preset's runs;
 * ``wide_fs2_table``: level 5 or the arena with level 3's recipe at frame skip 4 and level 2's and
   level 4's presets' at 2.
 
@@ -158,6 +160,18 @@ def level4_480k_table(out: Path, base: dict[str, Any]) -> list[str]:
         ("pix84_level4_fs2_320k", "320k agent steps", 0),
         ("pix84_level4_fs2_480k", "resumed to 480k: `resume=<the 320k run> total_steps=480000`", 0)),
         (200_000, 280_000, 320_000, 360_000, 400_000, 440_000, 480_000), 440_000, (("level4_fs2", AT_FS2),))
+
+
+def binding_table(out: Path, base: dict[str, Any]) -> list[str]:
+    """Level 4's preset (frame skip 2, 200k agent steps) beside the same with the top 2 rows (the cue
+    band) left out of DrQ's shift, and the preset's first 100k steps with each orb drawn in the colour
+    of its goodness (``show_goal_cue=orbs``: no band to bind to the orbs); the mean from 160k on."""
+    return runs_table(out, base, "level 4, pixels, the preset, agent steps", (
+        ("pix84_level4_fs2_long", "the preset", 0),
+        ("pix84_level4_fs2_keepband", "the cue band kept out of the shift: `agent.augment_keep_rows=2`", 0),
+        ("pix84_level4_fs2_orbs", "100k agent steps, the orbs drawn by goodness: "
+                                  "`env.kwargs.level.show_goal_cue=orbs` (not the game)", 0)),
+        (20_000, 40_000, 60_000, 80_000, 100_000, 120_000, 160_000, 200_000), 160_000, (("level4_fs2", AT_FS2),))
 
 
 def level5_long_table(out: Path, base: dict[str, Any]) -> list[str]:
