@@ -2,12 +2,12 @@
 # A 2x arena from pixels: level 2's orbs, up to 5 at once (max_orbs), in an 800-wide arena, with level
 # 2's preset: 84x84 frames, reward=sparse, DrQ's pairing, the auxiliary state loss, a decision every 2
 # frames for 200k agent steps.
-# Measured (seeds 0 and 1, torch_threads=1 agent.actor_learner=false, this 2-core CPU machine, one
-# core per run beside another run; docs/ladder.md, "Levels 5 and the 2x arena at frame skip 2"):
-# 200,000 agent steps in 69-74 min -> game score 1.2 and 2.0, 55% and 58% of the good orbs caught
-# (means of their evaluations from 120k on 0.1 and 0.3); random -4.4, scripted expert 4.1 (64%
-# caught) at this control rate: 0.66 and 0.75 of the way from random to the expert, 0.29 and 0.49
-# of its score.  Learned part of the way, 2 seeds (fewer than 3).
+# Measured (seeds 0, 1, 2, torch_threads=1 agent.actor_learner=false, this 2-core CPU machine, one
+# core per run beside another run or three runs on the two cores; docs/ladder.md, "Levels 5 and the
+# 2x arena at frame skip 2"): 200,000 agent steps in 69-87 min -> game score 1.3 [1.2, 2.0], 56%
+# [55%, 58%] of the good orbs caught (means of their evaluations from 120k on 0.1, 0.3, 0.8);
+# random -4.4, scripted expert 4.1 (64% caught) at this control rate: 0.67 [0.66, 0.75] of the way
+# from random to the expert, 0.32 [0.29, 0.49] of its score.  Learned part of the way.
 # The preset before (64x64, reward=potential, 40k steps at frame skip 4, batches of 32; seed 0, 12 min):
 # -3.9, 18% caught, at the random agent's level (-4.0; expert 3.2).  Level 3's recipe at frame skip 4
 # (preprocess=gray84_stack4 reward=sparse total_steps=100000 agent.exploration_fraction=0.4

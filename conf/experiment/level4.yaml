@@ -13,6 +13,9 @@
 # total_steps=320000 agent.exploration_fraction=0.25 checkpoint.save_replay=true, then resumed to
 # 480k): 4.42 at 320k and 4.84 at 480k on the paired episodes (1.94 at 200k): level from 320k on,
 # 162 min in all ("Level 4's run on to 480k agent steps").
+# The shift crops the 2-row band off a third of the sampled frames: with agent.augment_keep_rows=2
+# (the band left in place; seed 0 only, so not yet this preset) 4.4 at 200k, mean from 160k 3.9
+# (the preset's seeds 0.5 / -1.1 / -1.2), 5.28 on the paired episodes ("Level 4's pixel gap").
 # The preset before, at frame skip 4 for the same game time (preprocess.frame_skip=4
 # total_steps=100000, 36-47 min): -2.7 [-3.6, -1.2], and -2.48 / -1.94 / -1.88 on those episodes
 # (wrong band: -3.4 to -4.4); every frame-skip-2 seed above every one of those there and in the
