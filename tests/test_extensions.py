@@ -118,7 +118,9 @@ BROKEN = "tests.plugins.student_broken"
      r"returned shape \(2, 4\) for a batch of 2 observations; allowed: \(batch, n_actions\) = \(2, 3\)"),
     ([f"model._target_={BROKEN}.SqueezedQNetwork"], r"returned shape \(2,\) for a batch of 2"),
     ([f"model._target_={BROKEN}.NumpyQNetwork"], "returned Q-values without a gradient"),
-    (["model._target_=torch.nn.Linear"], "model torch.nn.Linear could not be built with obs_shape"),
+    (["model._target_=torch.nn.Linear"], "model torch.nn.Linear could not be built with obs_shape.*"
+                                          "TypeError: Linear.__init__.. got an unexpected keyword argument 'dueling'"),
+    (["model=se_small_cnn", "model.reduction=0"], r"\(ValueError: model.reduction = 0; allowed: an integer >= 1\)"),
     ([f"exploration._target_={BROKEN}.float_actions"], "returned dtype float64; allowed: integer actions"),
     ([f"exploration._target_={BROKEN}.one_action_too_many"], r"returned actions \[3\]; allowed: 0..2"),
     ([f"exploration._target_={BROKEN}.scalar_action"], r"returned shape \(\) for 1 env\(s\)"),

@@ -18,8 +18,10 @@ def build_model(node: Any, obs_shape: tuple[int, ...], n_actions: int) -> Any:
     try:
         return instantiate(node, obs_shape=obs_shape, n_actions=n_actions)
     except InstantiationException as err:
+        cause = err.__cause__  # the builder's own error (Hydra's message ends in "full_key: model")
+        detail = f"{type(cause).__name__}: {str(cause).splitlines()[0]}" if cause else str(err).splitlines()[-1].strip()
         raise PluginError(f"model {target} could not be built with obs_shape={obs_shape}, n_actions={n_actions}"
-                          f"{', ' + ', '.join(keys) if keys else ''} ({str(err).splitlines()[-1].strip()}); "
+                          f"{', ' + ', '.join(keys) if keys else ''} ({detail}); "
                           "allowed: a class or function taking these keywords (or **kwargs)") from err
 
 
