@@ -286,6 +286,13 @@ def jobs() -> list[Job]:
                    (*next(j for j in out if j.name == "pix84_level4_fs2_long").overrides, "agent.augment_keep_rows=2"),
                    seeds=(0, 1, 2), note="the level-4 preset, the cue band kept out of the shift",
                    extra={"change": "agent.augment_keep_rows=2"}))
+    # the binding left past the kept band: a relational torso (small_cnn + one attention step over the
+    # conv map's positions, Zambaldi et al. 2019), which closed it in cloning, for the preset's first
+    # 100k steps (as the orbs run) with the band kept out of the shift
+    out.append(Job("pix84_level4_fs2_keepband_rel", "binding", "level4",
+                   (*fs2_100k, "agent.augment_keep_rows=2", "model=relational_small_cnn"), seeds=(0, 1, 2),
+                   note="the level-4 preset at frame skip 2, 100k agent steps, the band kept out of the shift, "
+                        "a relational torso", extra={"change": "agent.augment_keep_rows=2 model=relational_small_cnn"}))
     # which part of frame skip 2 lifts level 3: its 100k run (pix84_level3_fs2) with one thing put back
     # as frame skip 4 has it: epsilon over 40k agent steps (frame skip 4's schedule in agent steps, not
     # in frames), gamma 0.995 (0.99 per 4 frames: frame skip 4's horizon in frames), and in frames the

@@ -7,7 +7,7 @@ import torch
 
 from orbcatch.dqn.agent import DQNAgent, td_target
 from orbcatch.dqn.fast import FastDQNAgent
-from orbcatch.dqn.networks import SqueezeExcite, mlp, nature_cnn, se_small_cnn, small_cnn
+from orbcatch.dqn.networks import RelationalBlock, SqueezeExcite, mlp, nature_cnn, relational_small_cnn, se_small_cnn, small_cnn
 from orbcatch.dqn.replay import ReplayBatch
 from orbcatch.errors import ConfigError
 from orbcatch.plugins import linear_schedule
@@ -101,7 +101,8 @@ def test_greedy_and_random_actions(agent_class):
 
 
 @pytest.mark.parametrize("factory, shape", [(nature_cnn, (4, 84, 84)), (small_cnn, (4, 84, 84)),
-                                            (small_cnn, (64, 64, 3)), (se_small_cnn, (4, 84, 84)), (mlp, (40,))])
+                                            (small_cnn, (64, 64, 3)), (se_small_cnn, (4, 84, 84)),
+                                            (relational_small_cnn, (4, 84, 84)), (mlp, (40,))])
 @pytest.mark.parametrize("dueling", [False, True])
 def test_networks_map_uint8_batches_to_q_values(factory, shape, dueling):
     net = factory(shape, 3, dueling=dueling)
@@ -134,6 +135,40 @@ def test_squeeze_excite_is_hu_et_al_eq_2_to_4_and_switches_a_channel_by_the_whol
         1 / (1 + np.exp(5.0 - 10.0 * 7 / 35)), rel=1e-5)
     with pytest.raises(ValueError, match="model.reduction"):
         se_small_cnn((4, 84, 84), 3, reduction=0)
+
+
+def test_relational_block_is_one_attention_step_and_an_mlp_over_the_positions():
+    torch.manual_seed(0)
+    block = RelationalBlock(5, dim=8, heads=1)
+    x = torch.rand(2, 5, 3, 4)
+    ys, xs = torch.meshgrid(torch.linspace(-1, 1, 3), torch.linspace(-1, 1, 4), indexing="ij")
+    f = torch.cat([x, torch.stack([xs, ys]).expand(2, 2, 3, 4)], 1).flatten(2).transpose(1, 2)  # (2, 12, 7)
+    e = f @ block.embed.weight.T + block.embed.bias
+    a = torch.nn.functional.layer_norm(e, (8,), block.norm1.weight, block.norm1.bias)
+    q, k, v = (a @ w.T + bias for w, bias in zip(block.attention.in_proj_weight.chunk(3),
+                                                  block.attention.in_proj_bias.chunk(3)))
+    attended = torch.softmax(q @ k.transpose(1, 2) / np.sqrt(8), dim=-1) @ v
+    e = e + attended @ block.attention.out_proj.weight.T + block.attention.out_proj.bias
+    e = e + block.mlp(torch.nn.functional.layer_norm(e, (8,), block.norm2.weight, block.norm2.bias))
+    assert torch.allclose(block(x), e.transpose(1, 2).reshape(2, 8, 3, 4), atol=1e-5)
+
+
+def test_relational_torso_lets_the_band_reach_the_bottom_of_the_map_where_small_cnn_cannot():
+    """The torsos' 9x9 map of an 84x84 frame: its bottom row sees image rows 64-83 in small_cnn; the
+    relational block gives it the band (rows 0-1)."""
+    torch.manual_seed(0)
+    grads = {}
+    for factory in (small_cnn, relational_small_cnn):
+        net = factory((4, 84, 84), 3)
+        x = torch.rand(1, 4, 84, 84, requires_grad=True)
+        features = net.torso(x.contiguous(memory_format=torch.channels_last))
+        features.view(1, -1, 9, 9)[0, :, 8, 8].sum().backward()
+        grads[factory.__name__] = x.grad[0, :, :2].abs().sum().item()
+    assert grads["small_cnn"] == 0.0 and grads["relational_small_cnn"] > 1e-4
+    with pytest.raises(ValueError, match="model.heads = 3 does not divide model.dim = 64"):
+        relational_small_cnn((4, 84, 84), 3, heads=3)
+    with pytest.raises(ValueError, match="model.dim = 0; allowed"):
+        relational_small_cnn((4, 84, 84), 3, dim=0)
 
 
 @AGENTS

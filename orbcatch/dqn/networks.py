@@ -4,6 +4,9 @@
 * ``small_cnn`` -- Mnih et al. 2013 (NIPS workshop): conv 16x8x8/4, 32x4x4/2, fc 256;
 * ``se_small_cnn`` -- small_cnn with a squeeze-and-excitation gate (Hu et al. 2018) after each
   conv layer: every channel scaled by a function of the whole frame's pooled features;
+* ``relational_small_cnn`` -- small_cnn with a relational block (Zambaldi et al. 2019) after its
+  conv layers: every position attends to every other (multi-head dot-product attention), then a
+  position-wise MLP;
 * ``mlp`` -- fully connected, for state vectors (OrbCatch ``obs_type="state"``, CartPole).
 
 Each takes a ``dueling`` flag (Wang et al. 2016): ``Q(s, a) = V(s) + A(s, a) - mean_a A(s, a)``.
@@ -77,12 +80,42 @@ class SqueezeExcite(nn.Module):
         return x * gate[:, :, None, None]                                        # eq. (4)
 
 
+class RelationalBlock(nn.Module):
+    """Zambaldi et al. 2019, sec. 2.2: the conv map's positions as entities, each with its (x, y).
+
+    ``e_i = W [f_i, x_i, y_i]``; one multi-head dot-product attention step,
+    ``e_i <- e_i + sum_j softmax_j(q_i . k_j / sqrt(d)) v_j`` (each head on its share of ``d``),
+    then ``e_i <- e_i + MLP(e_i)``, each after a layer norm; the map keeps its shape (d channels),
+    so the Q head reads every position as before.  Unlike a conv layer or SE's mean, an orb's
+    position can fetch what is at one chosen place far away (level 4: the band) by content, and
+    the MLP combines it with the orb's own features at that position."""
+
+    def __init__(self, channels: int, dim: int = 64, heads: int = 2) -> None:
+        super().__init__()
+        self.embed = nn.Linear(channels + 2, dim)
+        self.norm1, self.norm2 = nn.LayerNorm(dim), nn.LayerNorm(dim)
+        self.attention = nn.MultiheadAttention(dim, heads, batch_first=True)
+        self.mlp = nn.Sequential(nn.Linear(dim, dim), nn.ReLU(), nn.Linear(dim, dim))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        b, _, h, w = x.shape
+        ys, xs = torch.meshgrid(torch.linspace(-1, 1, h), torch.linspace(-1, 1, w), indexing="ij")
+        coords = torch.stack([xs, ys]).to(x).expand(b, 2, h, w)
+        e = self.embed(torch.cat([x, coords], dim=1).flatten(2).transpose(1, 2))  # (batch, h w, d)
+        a = self.norm1(e)
+        e = e + self.attention(a, a, a, need_weights=False)[0]
+        e = e + self.mlp(self.norm2(e))
+        return e.transpose(1, 2).reshape(b, -1, h, w)
+
+
 class ConvQNetwork(nn.Module):
     """Conv torso + Q head; ``layers`` are (out_channels, kernel, stride) triples;
-    ``se_reduction > 0`` puts a ``SqueezeExcite`` gate after every conv layer."""
+    ``se_reduction > 0`` puts a ``SqueezeExcite`` gate after every conv layer, ``relational_heads
+    > 0`` a ``RelationalBlock`` after the last."""
 
     def __init__(self, obs_shape: Sequence[int], n_actions: int, layers: Sequence[Sequence[int]],
-                 hidden: int, dueling: bool = False, se_reduction: int = 0) -> None:
+                 hidden: int, dueling: bool = False, se_reduction: int = 0, relational_heads: int = 0,
+                 relational_dim: int = 64) -> None:
         super().__init__()
         (c, h, w), self.permute, self.unsqueeze = _channels_first(obs_shape)
         convs, in_ch = [], c
@@ -91,6 +124,8 @@ class ConvQNetwork(nn.Module):
             if se_reduction:
                 convs.append(SqueezeExcite(out_ch, se_reduction))
             in_ch = out_ch
+        if relational_heads:
+            convs.append(RelationalBlock(in_ch, relational_dim, relational_heads))
         self.torso = nn.Sequential(*convs, nn.Flatten())
         with torch.no_grad():
             n_features = self.torso(torch.zeros(1, c, h, w)).shape[1]
@@ -135,6 +170,19 @@ def se_small_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool = False
     if not (isinstance(reduction, int) and not isinstance(reduction, bool) and reduction >= 1):
         raise ValueError(f"model.reduction = {reduction!r}; allowed: an integer >= 1")
     return ConvQNetwork(obs_shape, n_actions, [(16, 8, 4), (32, 4, 2)], hidden, dueling, se_reduction=reduction)
+
+
+def relational_small_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool = False, hidden: int = 256,
+                         heads: int = 2, dim: int = 64) -> nn.Module:
+    """small_cnn with a relational block after its conv layers (Zambaldi et al. 2019): 2 heads
+    over 64-dim entities cost about 3x small_cnn's update on one CPU thread, 32 dims about 2x."""
+    for key, value in (("dim", dim), ("heads", heads)):
+        if not (isinstance(value, int) and not isinstance(value, bool) and value >= 1):
+            raise ValueError(f"model.{key} = {value!r}; allowed: an integer >= 1")
+    if dim % heads:
+        raise ValueError(f"model.heads = {heads} does not divide model.dim = {dim}; allowed: a divisor of model.dim")
+    return ConvQNetwork(obs_shape, n_actions, [(16, 8, 4), (32, 4, 2)], hidden, dueling,
+                        relational_heads=heads, relational_dim=dim)
 
 
 class MLPQNetwork(nn.Module):
