@@ -121,6 +121,8 @@ BROKEN = "tests.plugins.student_broken"
     (["model._target_=torch.nn.Linear"], "model torch.nn.Linear could not be built with obs_shape.*"
                                           "TypeError: Linear.__init__.. got an unexpected keyword argument 'dueling'"),
     (["model=se_small_cnn", "model.reduction=0"], r"\(ValueError: model.reduction = 0; allowed: an integer >= 1\)"),
+    (["model=relational_small_cnn", "model.heads=3"],
+     r"\(ValueError: model.heads = 3 does not divide model.dim = 64; allowed: a divisor of model.dim\)"),
     ([f"exploration._target_={BROKEN}.float_actions"], "returned dtype float64; allowed: integer actions"),
     ([f"exploration._target_={BROKEN}.one_action_too_many"], r"returned actions \[3\]; allowed: 0..2"),
     ([f"exploration._target_={BROKEN}.scalar_action"], r"returned shape \(\) for 1 env\(s\)"),
