@@ -7,7 +7,15 @@ import torch
 
 from orbcatch.dqn.agent import DQNAgent, td_target
 from orbcatch.dqn.fast import FastDQNAgent
-from orbcatch.dqn.networks import RelationalBlock, SqueezeExcite, mlp, nature_cnn, relational_small_cnn, se_small_cnn, small_cnn
+from orbcatch.dqn.networks import (
+    RelationalBlock,
+    SqueezeExcite,
+    mlp,
+    nature_cnn,
+    relational_small_cnn,
+    se_small_cnn,
+    small_cnn,
+)
 from orbcatch.dqn.replay import ReplayBatch
 from orbcatch.errors import ConfigError
 from orbcatch.plugins import linear_schedule
