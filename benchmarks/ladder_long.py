@@ -165,12 +165,15 @@ def level4_480k_table(out: Path, base: dict[str, Any]) -> list[str]:
 def binding_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 4's preset (frame skip 2, 200k agent steps) beside the same with the top 2 rows (the cue
     band) left out of DrQ's shift, and the preset's first 100k steps with each orb drawn in the colour
-    of its goodness (``show_goal_cue=orbs``: no band to bind to the orbs); the mean from 160k on."""
+    of its goodness (``show_goal_cue=orbs``: no band to bind to the orbs), and with the band kept and a
+    relational torso (``model=relational_small_cnn``); the mean from 160k on."""
     return runs_table(out, base, "level 4, pixels, the preset, agent steps", (
         ("pix84_level4_fs2_long", "the preset", 0),
         ("pix84_level4_fs2_keepband", "the cue band kept out of the shift: `agent.augment_keep_rows=2`", 0),
         ("pix84_level4_fs2_orbs", "100k agent steps, the orbs drawn by goodness: "
-                                  "`env.kwargs.level.show_goal_cue=orbs` (not the game)", 0)),
+                                  "`env.kwargs.level.show_goal_cue=orbs` (not the game)", 0),
+        ("pix84_level4_fs2_keepband_rel", "100k agent steps, the band kept and a relational torso: "
+                                          "`agent.augment_keep_rows=2 model=relational_small_cnn`", 0)),
         (20_000, 40_000, 60_000, 80_000, 100_000, 120_000, 160_000, 200_000), 160_000, (("level4_fs2", AT_FS2),))
 
 

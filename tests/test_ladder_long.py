@@ -292,7 +292,7 @@ def test_the_fs4_nstep_table_sets_the_shorter_returns_between_frame_skip_4_and_2
     assert lines[6].startswith("| random / at frame skip 2 | | -4.9 / 22.2 |") and len(lines) == 7
 
 
-def test_the_binding_table_sets_the_kept_band_and_the_orbs_runs_under_the_preset(tmp_path):
+def test_the_binding_table_sets_the_kept_band_the_orbs_and_the_relational_runs_under_the_preset(tmp_path):
     """benchmarks/ladder_long.binding_table: the 200k runs' cells at 20k ... 200k and their mean from
     160k on; the 100k orbs run's cells past 100k empty and no mean."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
@@ -302,6 +302,7 @@ def test_the_binding_table_sets_the_kept_band_and_the_orbs_runs_under_the_preset
     write("pix84_level4_fs2_long", 1, [float(i) for i in range(20)], 0.53)
     write("pix84_level4_fs2_keepband", 0, [2.0 * i for i in range(20)], 0.80)
     write("pix84_level4_fs2_orbs", 0, [float(-i) for i in range(10)], 0.70)
+    write("pix84_level4_fs2_keepband_rel", 0, [0.5 * i for i in range(10)], 0.60)
     base = {"level4_fs2": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.9}}}
     lines = binding_table(tmp_path, base)
     assert lines[0].endswith("| at 160k | at 200k | best (step) | good caught, last | mean at 160k-200k |")
@@ -309,4 +310,6 @@ def test_the_binding_table_sets_the_kept_band_and_the_orbs_runs_under_the_preset
     assert lines[3].startswith("| the cue band kept out of the shift: `agent.augment_keep_rows=2` | 0 | 2.0 | 6.0 |")
     assert lines[3].endswith("| 38.0 | 38.0 (200k) | 80% | 34.0 |")
     assert lines[4].endswith("| 0 | -1.0 | -3.0 | -5.0 | -7.0 | -9.0 |  |  |  | 0.0 (10k) | 70% |  |")
-    assert lines[5].startswith("| random / at frame skip 2 | | -5.4 / 23.9 |") and len(lines) == 6
+    assert lines[5].startswith("| 100k agent steps, the band kept and a relational torso: ")
+    assert lines[5].endswith("| 0 | 0.5 | 1.5 | 2.5 | 3.5 | 4.5 |  |  |  | 4.5 (100k) | 60% |  |")
+    assert lines[6].startswith("| random / at frame skip 2 | | -5.4 / 23.9 |") and len(lines) == 7
