@@ -195,8 +195,9 @@ def curves(out: Path, base: dict[str, Any], path: Path) -> list[str]:
     fig, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=False)
     by = {(j.group, j.row): j for j in jobs()}
     extra = [j for j in jobs() if j.group in ("drq_wide", "aux") or (j.name.endswith("_long") and j.group != "pixels")
-             # level 4's preset before the aux loss and before frame skip 2, level 2's before frame skip 2
-             or j.name in ("pix84_level4_b128shift", "pix84_level4_aux1", "pix84_level2_aux1")
+             # level 4's preset before the aux loss, before frame skip 2 and before the kept band, level 2's
+             # before frame skip 2
+             or j.name in ("pix84_level4_b128shift", "pix84_level4_aux1", "pix84_level4_fs2_long", "pix84_level2_aux1")
              or (j.group == "reward" and j.name.startswith("rew_pix"))]
     drawn = [(job, runs) for job in extra if (runs := finished(job, out))]
     notes = list(dict.fromkeys(job.note for job, _ in drawn))

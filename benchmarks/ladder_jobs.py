@@ -267,11 +267,11 @@ def jobs() -> list[Job]:
                    note="the level-4 preset at frame skip 2, 100k agent steps"))
     # the same for the preset's full game time: 200k agent steps, epsilon over the same 80k (0.4 of
     # 200k), so that its first 100k steps are the run above step for step (level 3's second job);
-    # the level-4 preset since 2026-12-25, its pixel row
+    # the level-4 preset from 2026-12-25 until it took the kept band (below), its pixel row until then
     out.append(Job("pix84_level4_fs2_long", "pixels", "level4",
                    ("experiment=level4", "agent.aux_state_weight=1.0", "preprocess.frame_skip=2",
                     "total_steps=200000"), seeds=(0, 1, 2),
-                   note="the level-4 preset at frame skip 2, the same game time"))
+                   note="the level-4 preset at frame skip 2 before the kept band"))
     # is the pixel gap on level 4 binding the band's colour to the orbs'? ("Binding the band to the
     # orbs"): the 100k-step run above (the preset's first 100k steps) with the orbs drawn by goodness
     # (a diagnostic, not the game), and with a squeeze-and-excitation gate in the torso (the game)
@@ -281,8 +281,10 @@ def jobs() -> list[Job]:
         out.append(Job(f"pix84_level4_fs2_{name}", "binding", "level4", (*fs2_100k, change), seeds=(0, 1, 2),
                        note=f"the level-4 preset at frame skip 2, 100k agent steps, {note}", extra={"change": change}))
     # DrQ's shift crops the 2-row cue band off a third of the sampled frames (dqn/augment.py): the
-    # preset (200k agent steps) with the band's rows left in place
-    out.append(Job("pix84_level4_fs2_keepband", "binding", "level4",
+    # preset (200k agent steps) with the band's rows left in place.  3 seeds ahead of
+    # pix84_level4_fs2_long's 3 (the mean from 160k on, the paired cue episodes): the level-4 preset
+    # since 2026-12-25, its pixel row
+    out.append(Job("pix84_level4_fs2_keepband", "pixels", "level4",
                    (*next(j for j in out if j.name == "pix84_level4_fs2_long").overrides, "agent.augment_keep_rows=2"),
                    seeds=(0, 1, 2), note="the level-4 preset, the cue band kept out of the shift",
                    extra={"change": "agent.augment_keep_rows=2"}))
@@ -405,7 +407,7 @@ def jobs() -> list[Job]:
                                 "level 4's orbs (3, every 12 steps)")):
         out.append(Job(f"diag5_{name}", "level5diag", "level5", (*state5, *change), seeds=(0, 1),
                        note=note, extra={"change": " ".join(change)}))
-    out = [_pin_arena(_pin_fs4(_pin_aux(j))) for j in out]
+    out = [_pin_keep_rows(_pin_arena(_pin_fs4(_pin_aux(j)))) for j in out]
     cur = ("experiment=curriculum", "total_steps=60000", "curriculum.promote_at=0.6")
     out.append(Job("cur_curriculum", "curriculum", "level5", cur, seeds=(0, 1, 2), note="levels 1 -> 5"))
     out.append(Job("cur_scratch", "curriculum", "level5", (*cur, "curriculum.levels=[5]"), seeds=(0, 1, 2),
@@ -418,6 +420,14 @@ def _pin_aux(job: Job) -> Job:
     if not {"experiment=level2", "experiment=level4"} & set(job.overrides) or any(o.startswith("agent.aux_state_weight=") for o in job.overrides):
         return job
     return replace(job, overrides=(*job.overrides, NO_AUX))
+
+
+def _pin_keep_rows(job: Job) -> Job:
+    """A level-4 job that does not set ``agent.augment_keep_rows`` runs with the shift cropping the cue
+    band, as the preset did before it took the kept band (2026-12-25)."""
+    if "experiment=level4" not in job.overrides or any(o.startswith("agent.augment_keep_rows=") for o in job.overrides):
+        return job
+    return replace(job, overrides=(*job.overrides, "agent.augment_keep_rows=0"))
 
 
 def _pin_arena(job: Job) -> Job:

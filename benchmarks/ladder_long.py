@@ -148,7 +148,7 @@ def level4_run_on_table(out: Path, base: dict[str, Any]) -> list[str]:
     """Level 4's preset (frame skip 2) run on to 320k agent steps, epsilon over the same 80k (its
     first 200k steps are the 200k run's), beside the preset's 200k runs; the mean from 280k on."""
     return runs_table(out, base, "level 4, pixels, the preset, agent steps", (
-        ("pix84_level4_fs2_long", "200k agent steps (the preset)", 0),
+        ("pix84_level4_fs2_long", "200k agent steps (the preset before the kept band)", 0),
         ("pix84_level4_fs2_320k", "320k agent steps: `total_steps=320000 agent.exploration_fraction=0.25`", 0)),
         (100_000, 160_000, 200_000, 240_000, 280_000, 320_000), 280_000, (("level4_fs2", AT_FS2),))
 
@@ -163,13 +163,13 @@ def level4_480k_table(out: Path, base: dict[str, Any]) -> list[str]:
 
 
 def binding_table(out: Path, base: dict[str, Any]) -> list[str]:
-    """Level 4's preset (frame skip 2, 200k agent steps) beside the same with the top 2 rows (the cue
-    band) left out of DrQ's shift, and the preset's first 100k steps with each orb drawn in the colour
+    """Level 4's preset before the kept band (frame skip 2, 200k agent steps) beside the same with the
+    top 2 rows (the cue band) left out of DrQ's shift (the preset since), and its first 100k steps with each orb drawn in the colour
     of its goodness (``show_goal_cue=orbs``: no band to bind to the orbs), and with the band kept and a
     relational torso (``model=relational_small_cnn``); the mean from 160k on."""
-    return runs_table(out, base, "level 4, pixels, the preset, agent steps", (
-        ("pix84_level4_fs2_long", "the preset", 0),
-        ("pix84_level4_fs2_keepband", "the cue band kept out of the shift: `agent.augment_keep_rows=2`", 0),
+    return runs_table(out, base, "level 4, pixels, agent steps", (
+        ("pix84_level4_fs2_long", "the preset before: the band cropped by the shift", 0),
+        ("pix84_level4_fs2_keepband", "the cue band kept out of the shift: `agent.augment_keep_rows=2` (the preset)", 0),
         ("pix84_level4_fs2_orbs", "100k agent steps, the orbs drawn by goodness: "
                                   "`env.kwargs.level.show_goal_cue=orbs` (not the game)", 0),
         ("pix84_level4_fs2_keepband_rel", "100k agent steps, the band kept and a relational torso: "

@@ -109,3 +109,4 @@ def test_the_shift_crops_level_4s_cue_band_from_a_third_of_the_frames_and_keep_r
     assert tuple(ORB_COLOURS[0]) == tuple(env._observation()[0, 40])
     with pytest.raises(ConfigError, match=r"agent.augment_keep_rows = 84; allowed: an integer in \[0, 83\]"):
         make_augment("random_shift", 4, (4, 84, 84), keep_rows=84)
+    assert make_augment(None, 4, (12,), keep_rows=2) is None  # no shift (a state vector): nothing to keep

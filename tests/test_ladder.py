@@ -201,7 +201,9 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     assert cfg("state_level4").agent.augment is None and cfg("cuestate_level4_shown").agent.augment is None
     # level 3's recipe on level 4: the preset until it took the auxiliary state loss (2026-12-24)
     new4 = cfg("pix84_level4_b128shift")
-    preset = compose_config(["experiment=level4", "preprocess.frame_skip=4", "total_steps=100000", "seed=0"])
+    # (every level-4 job before 2026-12-25's kept band pins agent.augment_keep_rows=0, checked at the end)
+    preset = compose_config(["experiment=level4", "preprocess.frame_skip=4", "total_steps=100000",
+                             "agent.augment_keep_rows=0", "seed=0"])
     assert preset.agent.aux_state_weight == 1.0 and new4.agent.aux_state_weight == 0.0
     drq4 = OmegaConf.to_container(new4, resolve=True)
     drq4["agent"]["aux_state_weight"] = 1.0
@@ -246,7 +248,7 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     want4 = OmegaConf.to_container(preset, resolve=True)
     assert aux4 == want4
     # 2026-12-25: level 4's preset took frame skip 2 for 200k agent steps; its runs before pin 4 and 100k
-    fs2_4, now4 = cfg("pix84_level4_fs2_long"), compose_config(["experiment=level4", "seed=0"])
+    fs2_4, now4 = cfg("pix84_level4_fs2_long"), compose_config(["experiment=level4", "agent.augment_keep_rows=0", "seed=0"])
     assert OmegaConf.to_container(fs2_4, resolve=True) == OmegaConf.to_container(now4, resolve=True)
     assert (now4.preprocess.frame_skip, now4.total_steps, now4.agent.exploration_fraction) == (2, 200_000, 0.4)
     short4 = OmegaConf.to_container(cfg("pix84_level4_fs2"), resolve=True)  # its first 100k steps are the 200k run's
@@ -286,6 +288,14 @@ def test_runs_measured_before_a_preset_changed_still_compose_to_what_ran():
     drq_arena = cfg("pix84_arena2x_b128shift")  # level 3's recipe at frame skip 4, without the aux loss
     assert (drq_arena.preprocess.frame_skip, drq_arena.total_steps, drq_arena.agent.aux_state_weight) == (4, 100_000, 0.0)
     assert cfg("state2_arena2x").agent.exploration_fraction == 0.1 and cfg("state_arena2x").total_steps == 20_000
+    # 2026-12-25: level 4's preset took the kept band (agent.augment_keep_rows=2): its run is the preset,
+    # and every level-4 job before it runs with the band cropped as it did
+    keep4 = OmegaConf.to_container(cfg("pix84_level4_fs2_keepband"), resolve=True)
+    assert keep4 == OmegaConf.to_container(compose_config(["experiment=level4", "seed=0"]), resolve=True)
+    keep4["agent"]["augment_keep_rows"] = 0
+    assert keep4 == OmegaConf.to_container(fs2_4, resolve=True)
+    before = [j.name for j in jobs() if "experiment=level4" in j.overrides and "keepband" not in j.name]
+    assert len(before) >= 15 and all(cfg(name).agent.augment_keep_rows == 0 for name in before)
     level5 = OmegaConf.to_container(cfg("pix84_level5_fs2aux"), resolve=True)
     assert level5["env"]["kwargs"]["level"]["base"] == 5 and level5["total_steps"] == arena["total_steps"] == 200_000
     assert (level5["agent"], level5["preprocess"], level5["reward"]) == (arena["agent"], arena["preprocess"], arena["reward"])
@@ -492,7 +502,7 @@ def test_the_ladder_table_scores_a_flipping_goal_against_the_band_only_expert_to
     from ladder_runs import use_record
 
     use_record(None)
-    for name, score in (("pix84_level4_fs2_long", 0.6), ("pix84_level3_fs2_long", 20.2)):
+    for name, score in (("pix84_level4_fs2_keepband", 0.6), ("pix84_level3_fs2_long", 20.2)):
         (tmp_path / f"{name}_s0").mkdir()
         (tmp_path / f"{name}_s0" / "eval.json").write_text(json.dumps(
             {"history": [], "catch_rate": 0.5, "return_mean": score, "episodes": 10, "catches": 30, "misses": 20, "scores": [score] * 10,
@@ -605,7 +615,7 @@ def test_the_curves_label_each_group_once_whichever_seeds_were_run(tmp_path):
     from ladder_runs import use_record
 
     use_record(None)
-    run = tmp_path / "pix84_level4_fs2_long_s2"
+    run = tmp_path / "pix84_level4_fs2_keepband_s2"
     run.mkdir()
     (run / "eval.json").write_text(json.dumps({"history": [{"step": 10_000, "return_mean": -4.0},
                                                             {"step": 20_000, "return_mean": -3.0}]}))

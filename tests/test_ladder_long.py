@@ -115,7 +115,8 @@ def test_the_run_on_table_sets_the_320k_run_under_the_200k_runs_with_its_mean_fr
     write("pix84_level4_fs2_320k", 0, [float(i) for i in range(32)], 0.66)
     lines = level4_run_on_table(tmp_path, {"level4_fs2": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.9}}})
     assert lines[0].endswith("| best (step) | good caught, last | mean at 280k-320k |")
-    assert lines[2] == "| 200k agent steps (the preset) | 2 | 9.0 | 15.0 | 19.0 |  |  |  | 19.0 (200k) | 57% |  |"
+    assert lines[2] == ("| 200k agent steps (the preset before the kept band) | 2 | 9.0 | 15.0 | 19.0 |  |  |  | 19.0 (200k) "
+                        "| 57% |  |")
     assert lines[3] == ("| 320k agent steps: `total_steps=320000 agent.exploration_fraction=0.25` | 0 | 9.0 | 15.0 | 19.0 "
                         "| 23.0 | 27.0 | 31.0 | 31.0 (320k) | 66% | 29.0 |")
     assert lines[4].startswith("| random / at frame skip 2 | | -5.4 / 23.9 |") and len(lines) == 5
@@ -306,8 +307,9 @@ def test_the_binding_table_sets_the_kept_band_the_orbs_and_the_relational_runs_u
     base = {"level4_fs2": {"random": {"return_mean": -5.4}, "expert": {"return_mean": 23.9}}}
     lines = binding_table(tmp_path, base)
     assert lines[0].endswith("| at 160k | at 200k | best (step) | good caught, last | mean at 160k-200k |")
-    assert lines[2] == "| the preset | 1 | 1.0 | 3.0 | 5.0 | 7.0 | 9.0 | 11.0 | 15.0 | 19.0 | 19.0 (200k) | 53% | 17.0 |"
-    assert lines[3].startswith("| the cue band kept out of the shift: `agent.augment_keep_rows=2` | 0 | 2.0 | 6.0 |")
+    assert lines[2] == ("| the preset before: the band cropped by the shift | 1 | 1.0 | 3.0 | 5.0 | 7.0 | 9.0 | 11.0 | 15.0 "
+                        "| 19.0 | 19.0 (200k) | 53% | 17.0 |")
+    assert lines[3].startswith("| the cue band kept out of the shift: `agent.augment_keep_rows=2` (the preset) | 0 | 2.0 | 6.0 |")
     assert lines[3].endswith("| 38.0 | 38.0 (200k) | 80% | 34.0 |")
     assert lines[4].endswith("| 0 | -1.0 | -3.0 | -5.0 | -7.0 | -9.0 |  |  |  | 0.0 (10k) | 70% |  |")
     assert lines[5].startswith("| 100k agent steps, the band kept and a relational torso: ")

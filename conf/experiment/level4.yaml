@@ -1,5 +1,19 @@
 # @package _global_
 # Level 4 from pixels: the good colour flips every 150 steps; the band at the top shows it.
+# Measured (seeds 0, 1, 2, torch_threads=1, agent.actor_learner=false, this 2-core CPU machine, two or
+# three runs sharing its two cores; docs/ladder.md, "Level 4's pixel gap"): 200,000 agent steps at
+# frame skip 2 in 88-94 min -> game score 2.0 [0.7, 4.4], 62% [58%, 70%] of the good orbs caught;
+# the mean of the evaluations from 160k on 2.0 [1.5, 3.9]; random -5.4, scripted expert 23.9.  The
+# expert also reads the goal clock, which no frame shows; against the expert that follows the band
+# only (14.4) it is 0.37 [0.31, 0.49] of the way from random in the final evaluation.  On the cue
+# test's 50 paired episodes (benchmarks/ladder_cue.py) 5.28 / 3.84 / 2.94 with the band, and a band
+# that always shows the wrong colour costs it 10.8-13.6 points an episode (p < 1e-9).
+# agent.augment_keep_rows=2: DrQ's shift crops the 2-row band off a third of the sampled frames; the
+# preset puts those rows back.  Without it (the preset before, 85-104 min): 0.6 [-1.3, 5.2], mean from
+# 160k 0.5 / -1.1 / -1.2, paired 1.94 / 0.12 / -0.24: every kept-band seed above every one of those
+# in the mean from 160k and on the paired episodes.
+#
+# The preset before (agent.augment_keep_rows=0), as measured:
 # Measured (seeds 0, 1, 2, torch_threads=1, agent.actor_learner=false, this 2-core CPU machine, three
 # runs sharing its two cores; docs/ladder.md, "Frame skip 2: level 4's preset now"): 200,000 agent
 # steps at frame skip 2 (400k frames of game time) in 85-104 min -> game score 0.6 [-1.3, 5.2]
@@ -13,9 +27,6 @@
 # total_steps=320000 agent.exploration_fraction=0.25 checkpoint.save_replay=true, then resumed to
 # 480k): 4.42 at 320k and 4.84 at 480k on the paired episodes (1.94 at 200k): level from 320k on,
 # 162 min in all ("Level 4's run on to 480k agent steps").
-# The shift crops the 2-row band off a third of the sampled frames: with agent.augment_keep_rows=2
-# (the band left in place; seed 0 only, so not yet this preset) 4.4 at 200k, mean from 160k 3.9
-# (the preset's seeds 0.5 / -1.1 / -1.2), 5.28 on the paired episodes ("Level 4's pixel gap").
 # The preset before, at frame skip 4 for the same game time (preprocess.frame_skip=4
 # total_steps=100000, 36-47 min): -2.7 [-3.6, -1.2], and -2.48 / -1.94 / -1.88 on those episodes
 # (wrong band: -3.4 to -4.4); every frame-skip-2 seed above every one of those there and in the
@@ -51,3 +62,4 @@ agent:
   batch_size: 128             # DrQ's pairing: 4x the samples per update ...
   augment: random_shift       # ... each frame shifted by up to agent.augment_pad=4 pixels (dqn/augment.py)
   aux_state_weight: 1.0       # the auxiliary state loss, lambda = 1 (dqn/aux_state.py): the goal is in the state
+  augment_keep_rows: 2        # the top 2 rows (the cue band) left out of the shift (dqn/augment.py)

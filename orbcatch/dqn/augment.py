@@ -54,15 +54,15 @@ def make_augment(name: str | None, pad: int, obs_shape: tuple[int, ...], keep_ro
     """The configured transform of sampled observations (``agent.augment``), or None."""
     if name not in AUGMENTS:
         raise ConfigError(f"agent.augment = {name!r} is unknown; allowed: {list(AUGMENTS)}")
-    h = obs_shape[-2] if len(obs_shape) >= 3 else 0
-    if not (isinstance(keep_rows, int) and not isinstance(keep_rows, bool) and 0 <= keep_rows < max(h, 1)):
-        raise ConfigError(f"agent.augment_keep_rows = {keep_rows!r}; allowed: an integer in [0, {max(h - 1, 0)}] "
-                          "(the top rows the shift leaves in place)")
-    if name is None:
+    if name is None:  # no shift: no rows to keep (level 4's preset keeps 2; its state-vector runs shift nothing)
         return None
     if len(obs_shape) < 3:
         raise ConfigError(f"agent.augment = {name!r} shifts images, but observations have shape "
                           f"{tuple(obs_shape)}; allowed: agent.augment=null for state vectors")
+    h = obs_shape[-2]
+    if not (isinstance(keep_rows, int) and not isinstance(keep_rows, bool) and 0 <= keep_rows < h):
+        raise ConfigError(f"agent.augment_keep_rows = {keep_rows!r}; allowed: an integer in [0, {h - 1}] "
+                          "(the top rows the shift leaves in place)")
     if not (isinstance(pad, int) and 1 <= pad < min(obs_shape[-2:])):
         raise ConfigError(f"agent.augment_pad = {pad!r}; allowed: an integer in [1, {min(obs_shape[-2:]) - 1}]")
     return lambda images, rng: random_shift(images, pad, rng, keep_rows)
