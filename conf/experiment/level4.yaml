@@ -2,7 +2,7 @@
 # Level 4 from pixels: the good colour flips every 150 steps; the band at the top shows it.
 # Measured (seeds 0, 1, 2, torch_threads=1, agent.actor_learner=false, this 2-core CPU machine, two or
 # three runs sharing its two cores; docs/ladder.md, "Level 4's pixel gap"): 200,000 agent steps at
-# frame skip 2 in 88-94 min -> game score 2.0 [0.7, 4.4], 62% [58%, 70%] of the good orbs caught;
+# frame skip 2 in 87-94 min -> game score 2.0 [0.7, 4.4], 62% [58%, 70%] of the good orbs caught;
 # the mean of the evaluations from 160k on 2.0 [1.5, 3.9]; random -5.4, scripted expert 23.9.  The
 # expert also reads the goal clock, which no frame shows; against the expert that follows the band
 # only (14.4) it is 0.37 [0.31, 0.49] of the way from random in the final evaluation.  On the cue
