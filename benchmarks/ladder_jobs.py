@@ -289,8 +289,8 @@ def jobs() -> list[Job]:
                    seeds=(0, 1, 2), note="the level-4 preset, the cue band kept out of the shift",
                    extra={"change": "agent.augment_keep_rows=2"}))
     # the binding left past the kept band: a relational torso (small_cnn + one attention step over the
-    # conv map's positions, Zambaldi et al. 2019), which closed it in cloning, for the preset's first
-    # 100k steps (as the orbs run) with the band kept out of the shift
+    # conv map's positions, Zambaldi et al. 2019; it closed the binding in one cloning seed of three),
+    # for the preset's first 100k steps (as the orbs run) with the band kept out of the shift
     out.append(Job("pix84_level4_fs2_keepband_rel", "binding", "level4",
                    (*fs2_100k, "agent.augment_keep_rows=2", "model=relational_small_cnn"), seeds=(0, 1, 2),
                    note="the level-4 preset at frame skip 2, 100k agent steps, the band kept out of the shift, "
