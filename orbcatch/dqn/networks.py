@@ -164,11 +164,16 @@ def small_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool = False, h
     return ConvQNetwork(obs_shape, n_actions, [(16, 8, 4), (32, 4, 2)], hidden, dueling)
 
 
+def _require_count(key: str, value: object) -> None:
+    """``model.<key>`` is an integer >= 1, else one line naming it."""
+    if not (isinstance(value, int) and not isinstance(value, bool) and value >= 1):
+        raise ValueError(f"model.{key} = {value!r}; allowed: an integer >= 1")
+
+
 def se_small_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool = False, hidden: int = 256,
                  reduction: int = 4) -> nn.Module:
     """small_cnn with a squeeze-and-excitation gate after each conv layer (Hu et al. 2018)."""
-    if not (isinstance(reduction, int) and not isinstance(reduction, bool) and reduction >= 1):
-        raise ValueError(f"model.reduction = {reduction!r}; allowed: an integer >= 1")
+    _require_count("reduction", reduction)
     return ConvQNetwork(obs_shape, n_actions, [(16, 8, 4), (32, 4, 2)], hidden, dueling, se_reduction=reduction)
 
 
@@ -176,9 +181,8 @@ def relational_small_cnn(obs_shape: Sequence[int], n_actions: int, dueling: bool
                          heads: int = 2, dim: int = 64) -> nn.Module:
     """small_cnn with a relational block after its conv layers (Zambaldi et al. 2019): 2 heads
     over 64-dim entities cost about 3x small_cnn's update on one CPU thread, 32 dims about 2x."""
-    for key, value in (("dim", dim), ("heads", heads)):
-        if not (isinstance(value, int) and not isinstance(value, bool) and value >= 1):
-            raise ValueError(f"model.{key} = {value!r}; allowed: an integer >= 1")
+    _require_count("dim", dim)
+    _require_count("heads", heads)
     if dim % heads:
         raise ValueError(f"model.heads = {heads} does not divide model.dim = {dim}; allowed: a divisor of model.dim")
     return ConvQNetwork(obs_shape, n_actions, [(16, 8, 4), (32, 4, 2)], hidden, dueling,
